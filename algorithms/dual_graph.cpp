@@ -1,0 +1,315 @@
+#include "algorithms/dual_graph.h"
+
+#include "algorithms/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+namespace randcuts {
+
+namespace {
+
+// One triangle side, keyed by its unordered vertex pair.
+struct Side {
+  uint64_t key;  // (min << 32) | max
+  int node;
+  bool forward;  // side runs min -> max in the face's winding
+  bool operator<(const Side& o) const { return key != o.key ? key < o.key : node < o.node; }
+};
+
+uint64_t edge_key(int a, int b) {
+  const uint64_t lo = static_cast<uint32_t>(std::min(a, b));
+  const uint64_t hi = static_cast<uint32_t>(std::max(a, b));
+  return (lo << 32) | hi;
+}
+
+int find_root(std::vector<int>& parent, int x) {
+  while (parent[x] != x) {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
+// Fills offsets/neighbor/incident_arc from arc_nodes (incidences in arc order).
+void build_csr(DualGraph& g) {
+  const int n = g.num_nodes();
+  g.offsets.assign(n + 1, 0);
+  for (const auto& a : g.arc_nodes) {
+    ++g.offsets[a[0] + 1];
+    ++g.offsets[a[1] + 1];
+  }
+  std::partial_sum(g.offsets.begin(), g.offsets.end(), g.offsets.begin());
+  g.neighbor.resize(2 * g.arc_nodes.size());
+  g.incident_arc.resize(2 * g.arc_nodes.size());
+  std::vector<int> fill(g.offsets.begin(), g.offsets.end() - 1);
+  for (int a = 0; a < g.num_arcs(); ++a) {
+    const int u = g.arc_nodes[a][0], v = g.arc_nodes[a][1];
+    g.neighbor[fill[u]] = v;
+    g.incident_arc[fill[u]++] = a;
+    g.neighbor[fill[v]] = u;
+    g.incident_arc[fill[v]++] = a;
+  }
+  g.incident_traversal_cost.resize(g.incident_arc.size());
+  for (size_t k = 0; k < g.incident_arc.size(); ++k) {
+    g.incident_traversal_cost[k] = g.arc_nodes.size() == g.traversal_cost.size() ? g.traversal_cost[g.incident_arc[k]] : 0.0;
+  }
+}
+
+void label_components(DualGraph& g) {
+  const int n = g.num_nodes();
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& a : g.arc_nodes) {
+    const int ru = find_root(parent, a[0]), rv = find_root(parent, a[1]);
+    if (ru != rv) parent[std::max(ru, rv)] = std::min(ru, rv);
+  }
+  g.component.assign(n, -1);
+  std::vector<int> id_of_root(n, -1);
+  g.num_components = 0;
+  for (int u = 0; u < n; ++u) {  // components numbered by their lowest node
+    const int r = find_root(parent, u);
+    if (id_of_root[r] < 0) id_of_root[r] = g.num_components++;
+    g.component[u] = id_of_root[r];
+  }
+}
+
+}  // namespace
+
+double concavity_weight(double exterior_angle, const DualGraphOptions& options) {
+  const double w = std::pow(std::max(exterior_angle, 0.0) / std::numbers::pi, options.alpha);
+  return std::clamp(w, options.min_concavity_weight, 1.0);
+}
+
+void recompute_arc_costs(DualGraph& g) {
+  for (int a = 0; a < g.num_arcs(); ++a) {
+    const double w = g.concavity_weight[a];
+    g.cut_cost[a] = g.edge_length[a] * w;
+    g.traversal_cost[a] = (g.node_centroid[g.arc_nodes[a][0]] - g.node_centroid[g.arc_nodes[a][1]]).norm() / w;
+  }
+  g.incident_traversal_cost.resize(g.incident_arc.size());
+  for (size_t k = 0; k < g.incident_arc.size(); ++k) g.incident_traversal_cost[k] = g.traversal_cost[g.incident_arc[k]];
+}
+
+DualGraph build_dual_graph(const TriangleMesh& mesh, const DualGraphOptions& options, MeshSummary* summary) {
+  if (!(options.alpha >= 0) || !std::isfinite(options.alpha)) {
+    throw InvalidArgumentError("alpha must be a finite number >= 0");
+  }
+  if (!(options.min_concavity_weight > 0 && options.min_concavity_weight <= 1)) {
+    throw InvalidArgumentError("min_concavity_weight must lie in (0, 1]");
+  }
+  const int nf = mesh.num_faces();
+  const int nv = mesh.num_vertices();
+  DualGraph g;
+  g.options = options;
+  g.num_input_faces = nf;
+
+  // Degeneracy threshold relative to the mesh size, so it is scale-free.
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -lo;
+  for (const auto& p : mesh.vertices) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double diag2 = nv > 0 ? (hi - lo).squaredNorm() : 0.0;
+  const double degenerate_area = 1e-14 * diag2;
+
+  // --- distinct faces -> nodes ---
+  std::vector<std::array<int, 4>> sorted_faces(nf);  // sorted vertex triple + face index
+  for (int f = 0; f < nf; ++f) {
+    std::array<int, 3> t = mesh.faces[f];
+    std::sort(t.begin(), t.end());
+    sorted_faces[f] = {t[0], t[1], t[2], f};
+  }
+  std::sort(sorted_faces.begin(), sorted_faces.end());
+  std::vector<int> representative(nf);
+  int duplicates = 0;
+  for (int i = 0; i < nf; ++i) {
+    const auto& s = sorted_faces[i];
+    if (i > 0 && sorted_faces[i - 1][0] == s[0] && sorted_faces[i - 1][1] == s[1] && sorted_faces[i - 1][2] == s[2]) {
+      representative[s[3]] = representative[sorted_faces[i - 1][3]];
+      ++duplicates;
+    } else {
+      representative[s[3]] = s[3];
+    }
+  }
+  g.node_of_face.assign(nf, -1);
+  for (int f = 0; f < nf; ++f) {
+    if (representative[f] == f) {
+      g.node_of_face[f] = static_cast<int>(g.node_face.size());
+      g.node_face.push_back(f);
+    }
+  }
+  for (int f = 0; f < nf; ++f) g.node_of_face[f] = g.node_of_face[representative[f]];
+  const int n = static_cast<int>(g.node_face.size());
+  g.node_area.resize(n);
+  g.node_centroid.resize(n);
+  std::vector<Vec3> unit_normal(n);
+  std::vector<char> has_normal(n);
+  int degenerate_faces = 0;
+  for (int f = 0; f < nf; ++f) {
+    if (face_area(mesh, f) <= degenerate_area) ++degenerate_faces;
+  }
+  for (int u = 0; u < n; ++u) {
+    const int f = g.node_face[u];
+    const Vec3 nrm = face_normal_unnormalized(mesh, f);
+    const double area = 0.5 * nrm.norm();
+    g.node_area[u] = area;
+    g.node_centroid[u] = face_centroid(mesh, f);
+    has_normal[u] = area > degenerate_area;
+    unit_normal[u] = has_normal[u] ? Vec3(nrm / (2.0 * area)) : Vec3::Zero();
+    g.total_area += area;
+  }
+
+  // --- triangle sides grouped by edge ---
+  std::vector<Side> sides;
+  sides.reserve(3 * static_cast<size_t>(n));
+  for (int u = 0; u < n; ++u) {
+    const Triangle& t = mesh.faces[g.node_face[u]];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;  // repeats a vertex: no arcs
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      sides.push_back({edge_key(a, b), u, a < b});
+    }
+  }
+  std::sort(sides.begin(), sides.end());
+
+  long long edges = 0, boundary = 0, non_manifold = 0, inconsistent = 0;
+  for (size_t i = 0; i < sides.size();) {
+    size_t j = i;
+    while (j < sides.size() && sides[j].key == sides[i].key) ++j;
+    const size_t count = j - i;
+    ++edges;
+    if (count == 1) {
+      ++boundary;
+    } else if (count > 2) {
+      ++non_manifold;
+    } else {
+      const Side& s0 = sides[i];
+      const Side& s1 = sides[i + 1];
+      const int v0 = static_cast<int>(s0.key >> 32), v1 = static_cast<int>(s0.key & 0xffffffffu);
+      const bool consistent = s0.forward != s1.forward;
+      if (!consistent) ++inconsistent;
+      const Vec3& p0 = mesh.vertices[v0];
+      const Vec3& p1 = mesh.vertices[v1];
+      const double length = (p1 - p0).norm();
+      double theta = std::numbers::pi;
+      if (has_normal[s0.node] && has_normal[s1.node]) {
+        const Vec3 n0 = unit_normal[s0.node];
+        const Vec3 n1 = consistent ? unit_normal[s1.node] : Vec3(-unit_normal[s1.node]);
+        // Edge direction as it runs in the first face's winding.
+        const Vec3 e = s0.forward ? Vec3(p1 - p0) : Vec3(p0 - p1);
+        const Vec3 c = n0.cross(n1);
+        const double phi = std::atan2(c.norm(), n0.dot(n1));  // bend angle in [0, π]
+        theta = c.dot(e) > 0 ? std::numbers::pi + phi : std::numbers::pi - phi;
+      }
+      g.arc_nodes.push_back({s0.node, s1.node});
+      g.arc_vertices.push_back({v0, v1});
+      g.edge_length.push_back(length);
+      g.dihedral_angle.push_back(theta);
+    }
+    i = j;
+  }
+  const int na = g.num_arcs();
+  g.concavity_weight.resize(na);
+  g.cut_cost.resize(na);
+  g.traversal_cost.resize(na);
+  for (int a = 0; a < na; ++a) g.concavity_weight[a] = concavity_weight(g.dihedral_angle[a], options);
+  recompute_arc_costs(g);
+  build_csr(g);
+  label_components(g);
+
+  if (summary) {
+    MeshSummary& s = *summary;
+    s = MeshSummary{};
+    s.vertices = nv;
+    s.faces = nf;
+    s.input_polygons = mesh.num_input_polygons;
+    s.edges = edges;
+    s.interior_edges = na;
+    s.boundary_edges = boundary;
+    s.non_manifold_edges = non_manifold;
+    s.inconsistently_oriented_edges = inconsistent;
+    s.components = g.num_components;
+    s.degenerate_faces = degenerate_faces;
+    s.duplicate_faces = duplicates;
+    std::vector<char> used(nv, 0);
+    for (const auto& t : mesh.faces) for (int v : t) used[v] = 1;
+    s.unreferenced_vertices = static_cast<int>(std::count(used.begin(), used.end(), 0));
+    s.surface_area = 0;
+    for (int f = 0; f < nf; ++f) s.surface_area += face_area(mesh, f);
+    if (nv > 0) {
+      s.bbox_min = lo;
+      s.bbox_max = hi;
+    }
+  }
+  return g;
+}
+
+void rebuild_topology(DualGraph& graph) {
+  build_csr(graph);
+  label_components(graph);
+}
+
+MeshSummary summarize_mesh(const TriangleMesh& mesh) {
+  MeshSummary s;
+  build_dual_graph(mesh, {}, &s);
+  return s;
+}
+
+InducedSubgraph induced_subgraph(const DualGraph& parent, const std::vector<int>& nodes) {
+  InducedSubgraph out;
+  DualGraph& g = out.graph;
+  g.options = parent.options;
+  std::vector<int> local(parent.num_nodes(), -1);
+  out.parent_node = nodes;
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    const int u = nodes[i];
+    if (u < 0 || u >= parent.num_nodes() || local[u] >= 0) {
+      throw InvalidArgumentError("induced_subgraph: node list has an invalid or repeated node");
+    }
+    local[u] = static_cast<int>(i);
+    g.node_area.push_back(parent.node_area[u]);
+    g.node_centroid.push_back(parent.node_centroid[u]);
+    g.node_face.push_back(parent.node_face[u]);
+    g.total_area += parent.node_area[u];
+  }
+  for (int a = 0; a < parent.num_arcs(); ++a) {
+    const int u = local[parent.arc_nodes[a][0]], v = local[parent.arc_nodes[a][1]];
+    if (u < 0 || v < 0) continue;
+    out.parent_arc.push_back(a);
+    g.arc_nodes.push_back({std::min(u, v), std::max(u, v)});
+    g.arc_vertices.push_back(parent.arc_vertices[a]);
+    g.edge_length.push_back(parent.edge_length[a]);
+    g.dihedral_angle.push_back(parent.dihedral_angle[a]);
+    g.concavity_weight.push_back(parent.concavity_weight[a]);
+    g.cut_cost.push_back(parent.cut_cost[a]);
+    g.traversal_cost.push_back(parent.traversal_cost[a]);
+  }
+  build_csr(g);
+  label_components(g);
+  // Input-face mapping is kept for faces whose node is in the subgraph.
+  g.num_input_faces = parent.num_input_faces;
+  g.node_of_face.assign(parent.node_of_face.size(), -1);
+  for (size_t f = 0; f < parent.node_of_face.size(); ++f) {
+    const int pu = parent.node_of_face[f];
+    if (pu >= 0) g.node_of_face[f] = local[pu];
+  }
+  return out;
+}
+
+std::vector<int> labels_per_face(const DualGraph& graph, const std::vector<int>& node_labels) {
+  if (static_cast<int>(node_labels.size()) != graph.num_nodes()) {
+    throw InvalidArgumentError("labels_per_face: expected one label per dual-graph node");
+  }
+  std::vector<int> out(graph.node_of_face.size(), -1);
+  for (size_t f = 0; f < out.size(); ++f) {
+    const int u = graph.node_of_face[f];
+    if (u >= 0) out[f] = node_labels[u];
+  }
+  return out;
+}
+
+}  // namespace randcuts

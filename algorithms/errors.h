@@ -1,0 +1,51 @@
+// Typed exception family. Library code throws only these (plus std::bad_alloc);
+// the CLI turns them into a one-line message and a non-zero exit code.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace randcuts {
+
+// Base of every error the library reports deliberately.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A file could not be opened, read or written, or ended too early.
+class IoError : public Error {
+ public:
+  using Error::Error;
+};
+
+// A file is readable but its content does not follow the format
+// (bad header, malformed number, counts that disagree with the content).
+class FormatError : public Error {
+ public:
+  using Error::Error;
+};
+
+// The content parses but does not describe a usable mesh
+// (index out of range, NaN/inf coordinates, no faces).
+class InvalidMeshError : public Error {
+ public:
+  using Error::Error;
+};
+
+// An option, argument or input value outside its domain.
+class InvalidArgumentError : public Error {
+ public:
+  using Error::Error;
+};
+
+// A long computation was stopped by the user (SIGINT/SIGTERM).
+class InterruptedError : public Error {
+ public:
+  using Error::Error;
+};
+
+// Formats an integer with thousands separators ("4,706"), for messages.
+std::string with_commas(long long value);
+
+}  // namespace randcuts

@@ -1,0 +1,10 @@
+// The built-in methods, one line each: RANDCUTS_METHOD(function) where
+// `MethodInfo function();` is defined in the method's own source file.
+// To add a method: write its file (see tests/example_segmenter.cpp) and add
+// one line here. The order here is the order of `randcuts list`.
+//
+// This file is included twice by registry.cpp (declarations, then the list),
+// so it has no include guard.
+RANDCUTS_METHOD(mincut_method)
+RANDCUTS_METHOD(kmeans_method)
+RANDCUTS_METHOD(hierarchical_method)

@@ -1,0 +1,69 @@
+#include "algorithms/registry.h"
+
+#include "algorithms/errors.h"
+
+namespace randcuts {
+
+#define RANDCUTS_METHOD(function) MethodInfo function();
+#include "algorithms/method_list.h"
+#undef RANDCUTS_METHOD
+
+std::string MethodInfo::kinds() const {
+  std::string out;
+  auto add = [&](bool present, const char* kind) {
+    if (present) out += (out.empty() ? "" : ",") + std::string(kind);
+  };
+  add(static_cast<bool>(create_segmenter), "segmenter");
+  add(static_cast<bool>(edge_function), "edge-function");
+  add(static_cast<bool>(segment), "segmentation");
+  return out;
+}
+
+void Registry::add(MethodInfo info) {
+  if (info.name.empty()) throw InvalidArgumentError("a method needs a name");
+  if (find(info.name)) throw InvalidArgumentError("method '" + info.name + "' is registered twice");
+  if (!info.create_segmenter && !info.edge_function && !info.segment) {
+    throw InvalidArgumentError("method '" + info.name + "' provides neither a segmenter, an edge function nor a segmentation");
+  }
+  methods_.push_back(std::move(info));
+}
+
+const MethodInfo* Registry::find(const std::string& name) const {
+  for (const auto& m : methods_) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
+const MethodInfo& Registry::get(const std::string& name) const {
+  if (const MethodInfo* m = find(name)) return *m;
+  std::string names;
+  for (const auto& m : methods_) names += (names.empty() ? "" : ", ") + m.name;
+  throw InvalidArgumentError("unknown method '" + name + "' (known: " + names + ")");
+}
+
+OptionValues Registry::resolve(const std::string& name, const std::map<std::string, std::string>& overrides) const {
+  const MethodInfo& m = get(name);
+  return OptionValues(m.name, m.options, overrides);
+}
+
+std::unique_ptr<Segmenter> Registry::create_segmenter(const std::string& name, const OptionValues& values) const {
+  const MethodInfo& m = get(name);
+  if (!m.create_segmenter) {
+    throw InvalidArgumentError("method '" + name + "' is not a randomized segmenter (it provides: " + m.kinds() + ")");
+  }
+  return m.create_segmenter(values);
+}
+
+const Registry& builtin_registry() {
+  static const Registry registry = [] {
+    Registry r;
+#define RANDCUTS_METHOD(function) r.add(function());
+#include "algorithms/method_list.h"
+#undef RANDCUTS_METHOD
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace randcuts

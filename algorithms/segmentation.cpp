@@ -1,0 +1,191 @@
+#include "algorithms/segmentation.h"
+
+#include "algorithms/errors.h"
+#include "algorithms/random.h"
+#include "algorithms/segmenter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <queue>
+
+namespace randcuts {
+
+namespace {
+
+struct Proposal {
+  double delta = 0;       // ΔJ of the split
+  int id = 0;             // creation order (seed stream, tie-break)
+  int label = 0;          // segment it splits
+  std::vector<int> nodes;        // the segment's nodes (graph ids)
+  std::vector<int> region;       // child index of each of `nodes`
+  int children = 0;
+  double consistency = 0, multiplicity = 0;
+};
+
+struct ProposalOrder {
+  bool operator()(const Proposal* a, const Proposal* b) const {
+    if (a->delta != b->delta) return a->delta > b->delta;  // smallest ΔJ first
+    return a->id > b->id;
+  }
+};
+
+// cut(S)/area(S) for the node set marked with `mark[u] == tag`.
+double segment_cost(const DualGraph& g, const std::vector<int>& nodes, const std::vector<int>& mark, int tag) {
+  double cut = 0, area = 0;
+  for (int u : nodes) {
+    area += g.node_area[u];
+    const auto nb = g.neighbors_of(u);
+    const auto ar = g.arcs_of(u);
+    for (size_t k = 0; k < nb.size(); ++k) {
+      if (mark[nb[k]] != tag) cut += g.cut_cost[ar[k]];
+    }
+  }
+  return cut > 0 ? cut / std::max(area, 1e-300) : 0.0;
+}
+
+}  // namespace
+
+int choose_num_segments(const std::vector<SplitRecord>& splits, int components, const AutoStopRule& rule) {
+  int accepted = 0;
+  const double first = splits.empty() ? 0.0 : splits.front().consistency;
+  for (const auto& s : splits) {
+    if (s.consistency < rule.relative_consistency * first || s.consistency < rule.min_consistency) break;
+    accepted += s.children - 1;
+  }
+  return components + accepted;
+}
+
+HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& graph, const SegmenterFactory& factory,
+                                                             const HierarchicalSegmentationOptions& options,
+                                                             const std::atomic<bool>* stop) {
+  if (options.num_segments < 0) throw InvalidArgumentError("the number of segments must be >= 0 (0 = automatic)");
+  if (options.max_segments < 1) throw InvalidArgumentError("max_segments must be >= 1");
+  const auto t0 = std::chrono::steady_clock::now();
+  HierarchicalSegmentationResult result;
+  result.automatic = options.num_segments == 0;
+  const int target = result.automatic ? options.max_segments : options.num_segments;
+  const int n = graph.num_nodes();
+  const double scale = std::sqrt(std::max(graph.total_area, 0.0));
+
+  // Initial segmentation: the connected components.
+  std::vector<int> labels = graph.component;
+  int num_labels = graph.num_components;
+  std::vector<std::vector<int>> members(num_labels);
+  for (int u = 0; u < n; ++u) members[labels[u]].push_back(u);
+  std::vector<double> cost(num_labels);
+  for (int l = 0; l < num_labels; ++l) cost[l] = segment_cost(graph, members[l], labels, l);
+  double total_cost = 0;
+  for (double c : cost) total_cost += c;
+
+  std::vector<std::unique_ptr<Proposal>> storage;
+  std::priority_queue<Proposal*, std::vector<Proposal*>, ProposalOrder> queue;
+  std::vector<int> mark(n, -1);
+  int next_id = 0;
+
+  auto propose = [&](int label) {
+    const std::vector<int>& nodes = members[label];
+    if (static_cast<int>(nodes.size()) < std::max(options.min_segment_nodes, 2)) return;
+    const InducedSubgraph sub = induced_subgraph(graph, nodes);
+    PartitionOptions sampling = options.sampling;
+    sampling.seed = derive_seed(options.sampling.seed, static_cast<uint64_t>(next_id));
+    const int id = next_id++;
+    const PartitionResult pf = compute_partition_function(sub.graph, factory, sampling, stop);
+    ++result.partition_functions;
+    if (pf.interrupted) {
+      result.interrupted = true;
+      return;
+    }
+    const std::vector<ConsistentCut> best = most_consistent_cuts(sub.graph, pf, 1);
+    if (best.empty()) return;
+    auto p = std::make_unique<Proposal>();
+    p->id = id;
+    p->label = label;
+    p->nodes = nodes;
+    p->region = regions_of_cut(sub.graph, best[0].arcs, &p->children);
+    if (p->children < 2) return;
+    p->consistency = best[0].consistency;
+    p->multiplicity = static_cast<double>(best[0].multiplicity) / std::max(pf.samples_completed, 1);
+    // ΔJ = Σ J(child) - J(segment), with children's cuts measured in the whole graph.
+    std::vector<std::vector<int>> child_nodes(p->children);
+    for (size_t i = 0; i < nodes.size(); ++i) child_nodes[p->region[i]].push_back(nodes[i]);
+    double children_cost = 0;
+    for (int c = 0; c < p->children; ++c) {
+      for (int u : child_nodes[c]) mark[u] = c;
+      children_cost += segment_cost(graph, child_nodes[c], mark, c);
+    }
+    for (int u : nodes) mark[u] = -1;
+    p->delta = children_cost - cost[label];
+    queue.push(p.get());
+    storage.push_back(std::move(p));
+  };
+
+  for (int l = 0; l < num_labels && !result.interrupted; ++l) propose(l);
+  std::vector<std::pair<int, std::vector<int>>> moves;  // (new label, nodes moved to it) per split
+  int step = 0;
+  while (num_labels < target && !queue.empty() && !result.interrupted) {
+    if (stop && stop->load()) {
+      result.interrupted = true;
+      break;
+    }
+    const Proposal* p = queue.top();
+    queue.pop();
+    const int parent = p->label;
+    std::vector<int> child_label(p->children);
+    child_label[0] = parent;
+    for (int c = 1; c < p->children; ++c) child_label[c] = num_labels++;
+    members.resize(num_labels);
+    cost.resize(num_labels);
+    for (int c = 0; c < p->children; ++c) members[child_label[c]].clear();
+    SplitRecord rec;
+    rec.step = ++step;
+    rec.segment_nodes = static_cast<int>(p->nodes.size());
+    rec.children = p->children;
+    rec.consistency = p->consistency;
+    rec.multiplicity = p->multiplicity;
+    rec.delta_cost = p->delta * scale;
+    for (size_t i = 0; i < p->nodes.size(); ++i) {
+      const int u = p->nodes[i];
+      labels[u] = child_label[p->region[i]];
+      members[labels[u]].push_back(u);
+    }
+    for (int c = 1; c < p->children; ++c) moves.emplace_back(child_label[c], members[child_label[c]]);
+    for (int c = 0; c < p->children; ++c) {
+      const int l = child_label[c];
+      total_cost -= (c == 0 ? cost[l] : 0.0);
+      cost[l] = segment_cost(graph, members[l], labels, l);
+      total_cost += cost[l];
+    }
+    rec.cost_after = total_cost * scale;
+    result.splits.push_back(rec);
+    for (int c = 0; c < p->children && num_labels < target; ++c) propose(child_label[c]);
+  }
+
+  result.labels = labels;
+  result.num_segments = num_labels;
+  if (result.automatic && !result.interrupted) {
+    const int k = choose_num_segments(result.splits, graph.num_components, options.auto_rule);
+    if (k < num_labels) {
+      // Undo the splits beyond K (replay the first ones).
+      int splits = 0, labels_made = graph.num_components;
+      while (splits < static_cast<int>(result.splits.size()) && labels_made < k) {
+        labels_made += result.splits[splits].children - 1;
+        ++splits;
+      }
+      result.splits.resize(splits);
+      std::vector<int> replay = graph.component;
+      size_t move = 0;
+      for (int s = 0; s < splits; ++s) {
+        for (int c = 1; c < result.splits[s].children; ++c, ++move) {
+          for (int u : moves[move].second) replay[u] = moves[move].first;
+        }
+      }
+      result.labels = std::move(replay);
+      result.num_segments = labels_made;
+    }
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace randcuts

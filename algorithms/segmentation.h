@@ -1,0 +1,68 @@
+// Segmentation from partition functions (paper §7.2).
+//
+// Start with the whole mesh (one segment per connected component). For every
+// segment, compute the partition function inside it (the induced subgraph,
+// so cuts along existing boundaries get no votes), take its most consistent
+// cut and propose the split it makes. Proposals wait in one global priority
+// queue ordered by the area-normalized cut cost J = Σ_S cut(S)/area(S) of the
+// segmentation they would produce (equivalently by the change ΔJ, since the
+// current J is common to all of them). The best proposal is applied, its
+// children get proposals of their own, and so on until K segments exist.
+//
+// Automatic K (`num_segments = 0`): the splits are run up to max_segments and
+// K is chosen from the sequence of split consistencies (see AutoStopRule).
+#pragma once
+
+#include "algorithms/dual_graph.h"
+#include "algorithms/partition_function.h"
+
+#include <atomic>
+#include <vector>
+
+namespace randcuts {
+
+// Automatic stopping: accept split i (1-based) while its cut consistency is
+// at least `relative_consistency` times the consistency of the first split
+// and at least `min_consistency` in absolute terms; K = accepted splits + the
+// number of components. Calibrated on the PSB development half (README).
+struct AutoStopRule {
+  double relative_consistency = 0.5;
+  double min_consistency = 0.0;
+};
+
+struct HierarchicalSegmentationOptions {
+  int num_segments = 0;          // K; 0 = automatic
+  int max_segments = 20;         // bound for automatic K
+  PartitionOptions sampling;     // per partition function: samples, seed, threads, weighting
+  int min_segment_nodes = 8;     // smaller segments are not split further
+  AutoStopRule auto_rule;
+};
+
+struct SplitRecord {
+  int step = 0;                  // 1-based order of application
+  int segment_nodes = 0;         // size of the segment that was split
+  int children = 0;              // regions the cut made (>= 2)
+  double consistency = 0.0;      // of the cut, within the segment's partition function
+  double multiplicity = 0.0;     // fraction of samples that produced exactly this cut
+  double delta_cost = 0.0;       // ΔJ of the split (dimensionless: x sqrt(total area))
+  double cost_after = 0.0;       // J of the whole segmentation after it
+};
+
+struct HierarchicalSegmentationResult {
+  std::vector<int> labels;       // per node, 0..num_segments-1, each label connected
+  int num_segments = 0;
+  std::vector<SplitRecord> splits;   // applied splits, in order
+  int partition_functions = 0;       // computed (including unused proposals)
+  double seconds = 0.0;
+  bool interrupted = false;
+  bool automatic = false;
+};
+
+HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& graph, const SegmenterFactory& factory,
+                                                             const HierarchicalSegmentationOptions& options,
+                                                             const std::atomic<bool>* stop = nullptr);
+
+// K chosen by the automatic rule from a run's split records.
+int choose_num_segments(const std::vector<SplitRecord>& splits, int components, const AutoStopRule& rule);
+
+}  // namespace randcuts

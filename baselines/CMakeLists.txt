@@ -1,0 +1,1 @@
+add_library(randcuts_baselines INTERFACE)

@@ -1,0 +1,15 @@
+# Writes OUTPUT with the git revision of SOURCE_DIR ("unknown" outside git).
+execute_process(COMMAND git -C ${SOURCE_DIR} describe --always --dirty --abbrev=12
+                OUTPUT_VARIABLE REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE RC)
+if(NOT RC EQUAL 0 OR REV STREQUAL "")
+  set(REV "unknown")
+endif()
+set(CONTENT "#pragma once\n#define RANDCUTS_GIT_REVISION \"${REV}\"\n#define RANDCUTS_VERSION \"${VERSION}\"\n")
+if(EXISTS ${OUTPUT})
+  file(READ ${OUTPUT} OLD)
+else()
+  set(OLD "")
+endif()
+if(NOT OLD STREQUAL CONTENT)
+  file(WRITE ${OUTPUT} "${CONTENT}")
+endif()

@@ -1,0 +1,176 @@
+#include "datasets/synthetic_shapes.h"
+
+#include "algorithms/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+
+namespace randcuts {
+
+namespace {
+
+// Shares vertices between quads by exact (scaled integer) position.
+class GridVertices {
+ public:
+  GridVertices(TriangleMesh& mesh, int scale) : mesh_(mesh), scale_(scale) {}
+  int at(int x, int y, int z) {  // coordinates in 1/scale units
+    const auto key = std::array<int, 3>{x, y, z};
+    const auto [it, inserted] = index_.emplace(key, mesh_.num_vertices());
+    if (inserted) mesh_.vertices.emplace_back(double(x) / scale_, double(y) / scale_, double(z) / scale_);
+    return it->second;
+  }
+
+ private:
+  TriangleMesh& mesh_;
+  int scale_;
+  std::map<std::array<int, 3>, int> index_;
+};
+
+void add_triangle(TriangleMesh& mesh, int a, int b, int c) {
+  mesh.faces.push_back({a, b, c});
+  mesh.face_source.push_back(mesh.num_input_polygons++);
+}
+
+}  // namespace
+
+TriangleMesh make_voxel_shape(const std::vector<std::array<int, 3>>& cells, int subdivisions) {
+  if (subdivisions < 1) throw InvalidArgumentError("make_voxel_shape: subdivisions must be >= 1");
+  const std::set<std::array<int, 3>> occupied(cells.begin(), cells.end());
+  TriangleMesh mesh;
+  const int n = subdivisions;
+  GridVertices verts(mesh, n);
+  // For each axis and direction: the side of cell c facing +/- axis is exposed
+  // when the neighbour is empty. (u, v) span the side so that u x v points outward.
+  for (const auto& c : occupied) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int dir = -1; dir <= 1; dir += 2) {
+        auto nb = c;
+        nb[axis] += dir;
+        if (occupied.count(nb)) continue;
+        int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        if (dir < 0) std::swap(u, v);
+        std::array<int, 3> base{c[0] * n, c[1] * n, c[2] * n};
+        if (dir > 0) base[axis] += n;
+        for (int i = 0; i < n; ++i) {
+          for (int j = 0; j < n; ++j) {
+            auto corner = [&](int di, int dj) {
+              auto p = base;
+              p[u] += i + di;
+              p[v] += j + dj;
+              return verts.at(p[0], p[1], p[2]);
+            };
+            const int p00 = corner(0, 0), p10 = corner(1, 0), p11 = corner(1, 1), p01 = corner(0, 1);
+            add_triangle(mesh, p00, p10, p11);
+            add_triangle(mesh, p00, p11, p01);
+          }
+        }
+      }
+    }
+  }
+  return mesh;
+}
+
+TriangleMesh make_cube(int n) { return make_voxel_shape({{0, 0, 0}}, n); }
+
+TriangleMesh make_notched_box(int subdivisions) {
+  // 2x2x1 cells minus (1,1,0): an L in the xy-plane, extruded over z in [0,1].
+  return make_voxel_shape({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, subdivisions);
+}
+
+TriangleMesh make_flat_grid(int nx, int ny) {
+  TriangleMesh mesh;
+  for (int y = 0; y <= ny; ++y)
+    for (int x = 0; x <= nx; ++x) mesh.vertices.emplace_back(x, y, 0.0);
+  auto id = [&](int x, int y) { return y * (nx + 1) + x; };
+  for (int y = 0; y < ny; ++y) {
+    for (int x = 0; x < nx; ++x) {
+      add_triangle(mesh, id(x, y), id(x + 1, y), id(x + 1, y + 1));
+      add_triangle(mesh, id(x, y), id(x + 1, y + 1), id(x, y + 1));
+    }
+  }
+  return mesh;
+}
+
+namespace {
+// Closed surface of revolution around z from a profile sampled at rings
+// i = 0..rings-1 (first and last are the poles, radius 0).
+TriangleMesh revolve(const std::vector<double>& z, const std::vector<double>& r, int segments) {
+  TriangleMesh mesh;
+  const int rings = static_cast<int>(z.size());
+  mesh.vertices.emplace_back(0, 0, z.front());
+  for (int i = 1; i + 1 < rings; ++i) {
+    for (int j = 0; j < segments; ++j) {
+      const double phi = 2.0 * std::numbers::pi * j / segments;
+      mesh.vertices.emplace_back(r[i] * std::cos(phi), r[i] * std::sin(phi), z[i]);
+    }
+  }
+  mesh.vertices.emplace_back(0, 0, z.back());
+  const int bottom = 0, top = mesh.num_vertices() - 1;
+  auto ring = [&](int i, int j) { return 1 + (i - 1) * segments + ((j % segments) + segments) % segments; };
+  for (int j = 0; j < segments; ++j) add_triangle(mesh, bottom, ring(1, j + 1), ring(1, j));
+  for (int i = 1; i + 2 < rings; ++i) {
+    for (int j = 0; j < segments; ++j) {
+      add_triangle(mesh, ring(i, j), ring(i, j + 1), ring(i + 1, j + 1));
+      add_triangle(mesh, ring(i, j), ring(i + 1, j + 1), ring(i + 1, j));
+    }
+  }
+  for (int j = 0; j < segments; ++j) add_triangle(mesh, top, ring(rings - 2, j), ring(rings - 2, j + 1));
+  return mesh;
+}
+}  // namespace
+
+double dumbbell_junction_z(double tube_radius) { return 2.0 - std::sqrt(1.0 - tube_radius * tube_radius); }
+
+TriangleMesh make_dumbbell(int rings, int segments, double tube_radius) {
+  if (rings < 4 || segments < 3) throw InvalidArgumentError("make_dumbbell: need rings >= 4 and segments >= 3");
+  std::vector<double> z(rings), r(rings);
+  for (int i = 0; i < rings; ++i) {
+    const double t = -3.0 + 6.0 * i / (rings - 1);
+    const double s1 = 1.0 - (t - 2.0) * (t - 2.0), s2 = 1.0 - (t + 2.0) * (t + 2.0);
+    double radius = std::max({s1 > 0 ? std::sqrt(s1) : 0.0, s2 > 0 ? std::sqrt(s2) : 0.0,
+                              std::abs(t) <= 2.0 ? tube_radius : 0.0});
+    if (i == 0 || i == rings - 1) radius = 0.0;
+    z[i] = t;
+    r[i] = radius;
+  }
+  return revolve(z, r, segments);
+}
+
+PartLabelledMesh make_voxel_creature(int subdivisions) {
+  struct Part {
+    std::vector<std::array<int, 3>> cells;
+  };
+  std::vector<Part> parts(7);
+  for (int x = 0; x < 5; ++x)
+    for (int y = 0; y < 3; ++y)
+      for (int z = 0; z < 3; ++z) parts[0].cells.push_back({x, y, z});
+  const int leg_x[4] = {0, 4, 0, 4}, leg_z[4] = {0, 0, 2, 2};
+  for (int l = 0; l < 4; ++l)
+    for (int y = -3; y < 0; ++y) parts[1 + l].cells.push_back({leg_x[l], y, leg_z[l]});
+  parts[5].cells = {{5, 2, 1}, {6, 2, 1}};    // neck + head
+  parts[6].cells = {{-1, 2, 1}, {-2, 2, 1}};  // tail
+  std::vector<std::array<int, 3>> all;
+  for (const auto& p : parts) all.insert(all.end(), p.cells.begin(), p.cells.end());
+  PartLabelledMesh out;
+  out.mesh = make_voxel_shape(all, subdivisions);
+  out.num_parts = 7;
+  // Each face lies on the side of exactly one cell: the cell its centroid is
+  // inside after a tiny step against the outward normal.
+  std::map<std::array<int, 3>, int> part_of;
+  for (int p = 0; p < 7; ++p)
+    for (const auto& c : parts[p].cells) part_of[c] = p;
+  out.face_part.resize(out.mesh.num_faces());
+  for (int f = 0; f < out.mesh.num_faces(); ++f) {
+    const Vec3 n = face_normal_unnormalized(out.mesh, f).normalized();
+    const Vec3 inside = face_centroid(out.mesh, f) - 1e-3 * n;
+    const std::array<int, 3> cell{static_cast<int>(std::floor(inside.x())), static_cast<int>(std::floor(inside.y())),
+                                  static_cast<int>(std::floor(inside.z()))};
+    out.face_part[f] = part_of.at(cell);
+  }
+  return out;
+}
+
+}  // namespace randcuts

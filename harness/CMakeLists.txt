@@ -1,0 +1,21 @@
+add_library(randcuts_harness STATIC
+  cli.cpp
+  cli_common.cpp
+  cmd_compare.cpp
+  cmd_graph.cpp
+  cmd_info.cpp
+  cmd_list.cpp
+  cmd_partition.cpp
+  cmd_run.cpp
+  cmd_segment.cpp
+  metrics.cpp
+  outputs.cpp
+  provenance.cpp
+  segment_pipeline.cpp
+)
+add_dependencies(randcuts_harness randcuts_revision)
+target_include_directories(randcuts_harness PUBLIC ${RANDCUTS_GENERATED_DIR})
+target_link_libraries(randcuts_harness PUBLIC randcuts_registry randcuts_adapters randcuts_datasets CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(randcuts main.cpp)
+target_link_libraries(randcuts PRIVATE randcuts_harness)

@@ -1,0 +1,176 @@
+// The randcuts binary end to end: help, one-line errors, outputs, interruption.
+#include "algorithms/mesh_io.h"
+#include "datasets/synthetic_shapes.h"
+#include "harness/provenance.h"
+#include "tests/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace randcuts {
+namespace {
+
+using test::run_cli;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+std::string creature_file(const std::string& dir, int subdivisions = 2) {
+  const std::string path = dir + "/creature.off";
+  write_off(path, make_voxel_creature(subdivisions).mesh);
+  return path;
+}
+
+const char* kSubcommands[] = {"info", "list", "graph", "partition", "cuts", "segment", "run", "compare"};
+
+TEST(Cli, EverySubcommandHasHelp) {
+  EXPECT_EQ(run_cli("--help").exit_code, 0);
+  for (const char* sub : kSubcommands) {
+    const auto r = run_cli(std::string(sub) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+TEST(Cli, BadInputIsOneLineNamingTheFile) {
+  const std::string missing = test::data_path("corpus/missing.off");
+  auto r = run_cli("info '" + missing + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "randcuts: error: " + missing + ": cannot open file (No such file or directory)\n");
+  const std::string bad = test::data_path("corpus/index_out_of_range.off");
+  r = run_cli("partition '" + bad + "' -o /dev/null");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "randcuts: error: " + bad + ":10: face 3 refers to vertex 9 but the file has 4 vertices\n");
+  const std::string good = test::data_path("corpus/tetra_comments.off");
+  r = run_cli("partition '" + good + "' -m nope -o /dev/null");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.err), 1);
+  EXPECT_NE(r.err.find("unknown method 'nope'"), std::string::npos);
+  r = run_cli("partition '" + good + "' --set s=abc -o /dev/null");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "randcuts: error: option s=abc of method 'mincut' is not a finite number\n");
+  r = run_cli("partition '" + good + "' -n 0 -o /dev/null");
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_cli("partition '" + good + "'");  // missing -o
+  EXPECT_NE(r.exit_code, 0);
+}
+
+TEST(Cli, InfoPrintsTheSummaryLine) {
+  const std::string path = test::data_path("corpus/open_grid.off");
+  const auto r = run_cli("info '" + path + "'");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, path + ": 9 vertices, 8 faces, 16 edges (8 boundary, 0 non-manifold), 1 component, open\n");
+  const auto j = run_cli("info --json '" + path + "'");
+  EXPECT_EQ(Json::parse(j.out)["boundary_edges"], 8);
+}
+
+TEST(Cli, ListPrintsTheRegistry) {
+  const auto r = run_cli("list --json");
+  ASSERT_EQ(r.exit_code, 0);
+  const Json j = Json::parse(r.out);
+  ASSERT_GE(j.size(), 3u);
+  EXPECT_EQ(j[0]["name"], "mincut");
+  EXPECT_NE(run_cli("list").out.find("--set s=0.05"), std::string::npos);
+}
+
+TEST(Cli, PartitionWritesCsvJsonAndPly) {
+  const std::string dir = test::temp_dir("cli-partition");
+  const std::string mesh = creature_file(dir);
+  const auto r = run_cli("partition '" + mesh + "' -n 40 --seed 3 -o '" + dir + "/pf.csv' --json '" + dir +
+                         "/run.json' --ply '" + dir + "/pf.ply' --convergence '" + dir + "/conv.csv'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(dir + "/pf.csv").rfind("v0,v1,value\n", 0), 0u);
+  const Json j = Json::parse(slurp(dir + "/run.json"));
+  EXPECT_EQ(j["method"]["name"], "mincut");
+  EXPECT_EQ(j["method"]["options"]["s"], "0.05");
+  EXPECT_EQ(j["sampling"]["seed"], 3);
+  EXPECT_EQ(j["sampling"]["samples_completed"], 40);
+  EXPECT_EQ(j["input"]["sha256"].get<std::string>().size(), 64u);
+  EXPECT_TRUE(j.contains("git_revision"));
+  EXPECT_GT(j["timings_seconds"]["sampling"].get<double>(), 0.0);
+  EXPECT_EQ(count_lines(slurp(dir + "/conv.csv")), 41);
+  EXPECT_TRUE(std::filesystem::file_size(dir + "/pf.ply") > 0);
+}
+
+TEST(Cli, ThreadCountDoesNotChangeTheOutput) {
+  const std::string dir = test::temp_dir("cli-threads");
+  const std::string mesh = creature_file(dir);
+  for (const char* m : {"mincut", "kmeans", "hierarchical"}) {
+    ASSERT_EQ(run_cli("partition '" + mesh + "' -m " + m + " -n 12 --threads 1 -o '" + dir + "/a.csv'").exit_code, 0);
+    ASSERT_EQ(run_cli("partition '" + mesh + "' -m " + m + " -n 12 --threads 2 -o '" + dir + "/b.csv'").exit_code, 0);
+    EXPECT_EQ(slurp(dir + "/a.csv"), slurp(dir + "/b.csv")) << m;
+  }
+}
+
+TEST(Cli, CutsAndSegmentAndRun) {
+  const std::string dir = test::temp_dir("cli-run");
+  const std::string mesh = creature_file(dir);
+  auto r = run_cli("cuts '" + mesh + "' -n 60 --top 4 --json '" + dir + "/cuts.json'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json cuts = Json::parse(slurp(dir + "/cuts.json"));
+  EXPECT_EQ(cuts["cuts"].size(), 4u);
+  EXPECT_GE(cuts["cuts"][0]["consistency"].get<double>(), cuts["cuts"][3]["consistency"].get<double>());
+  r = run_cli("segment '" + mesh + "' -k 5 -n 60 -o '" + dir + "/s.seg' --ply '" + dir + "/s.ply' --json '" + dir +
+              "/s.json'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_lines(slurp(dir + "/s.seg")), make_voxel_creature(2).mesh.num_faces());
+  EXPECT_EQ(Json::parse(slurp(dir + "/s.json"))["segmentation"]["segments"], 5);
+  r = run_cli("run '" + mesh + "' -n 60 --out '" + dir + "/out'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"partition.csv", "partition.ply", "cuts.json", "segmentation.seg", "segmentation.ply",
+                        "run.json", "convergence.csv"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/out/" + f)) << f;
+    EXPECT_NE(r.out.find(dir + "/out/" + f), std::string::npos) << "run does not print where " << f << " is";
+  }
+  r = run_cli("compare '" + mesh + "' '" + dir + "/s.seg' '" + dir + "/out/segmentation.seg'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Json::parse(r.out).contains("rand_index"));
+}
+
+TEST(Cli, InterruptSavesFinishedSamples) {
+  const std::string dir = test::temp_dir("cli-interrupt");
+  const std::string mesh = creature_file(dir, 4);
+  const char* cli = std::getenv("RANDCUTS_CLI");
+  const std::string binary = cli ? cli : RANDCUTS_CLI;
+  const std::string csv = dir + "/pf.csv", json = dir + "/run.json";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    freopen("/dev/null", "w", stderr);
+    freopen("/dev/null", "w", stdout);
+    execl(binary.c_str(), binary.c_str(), "partition", mesh.c_str(), "-n", "100000000", "-o", csv.c_str(), "--json",
+          json.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const Json j = Json::parse(slurp(json));
+  EXPECT_TRUE(j["sampling"]["interrupted"].get<bool>());
+  const int done = j["sampling"]["samples_completed"];
+  EXPECT_GT(done, 0);
+  EXPECT_LT(done, 100000000);
+  EXPECT_EQ(slurp(csv).rfind("v0,v1,value\n", 0), 0u);
+}
+
+}  // namespace
+}  // namespace randcuts

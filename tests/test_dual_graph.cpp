@@ -1,0 +1,161 @@
+// Dual graph (paper section 4, step 1) on meshes whose angles are known.
+#include "algorithms/dual_graph.h"
+
+#include "algorithms/errors.h"
+#include "algorithms/mesh_io.h"
+#include "datasets/synthetic_shapes.h"
+#include "tests/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace randcuts {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+bool axis_edge(const TriangleMesh& m, const std::array<int, 2>& e) {
+  const Vec3 d = m.vertices[e[1]] - m.vertices[e[0]];
+  int nonzero = 0;
+  for (int k = 0; k < 3; ++k) nonzero += std::abs(d[k]) > 1e-12;
+  return nonzero == 1;
+}
+
+TEST(DualGraph, CubeEdgesAreConvexAndDiagonalsFlat) {
+  const TriangleMesh cube = make_cube(1);
+  MeshSummary s;
+  const DualGraph g = build_dual_graph(cube, {}, &s);
+  ASSERT_EQ(g.num_nodes(), 12);
+  ASSERT_EQ(g.num_arcs(), 18);
+  EXPECT_EQ(s.components, 1);
+  EXPECT_TRUE(s.closed());
+  int convex = 0, flat = 0;
+  for (int a = 0; a < g.num_arcs(); ++a) {
+    if (axis_edge(cube, g.arc_vertices[a])) {
+      EXPECT_NEAR(g.dihedral_angle[a], 1.5 * kPi, 1e-12);  // exterior angle of a cube edge
+      ++convex;
+    } else {
+      EXPECT_NEAR(g.dihedral_angle[a], kPi, 1e-12);  // the diagonal inside a square side
+      ++flat;
+    }
+    EXPECT_DOUBLE_EQ(g.concavity_weight[a], 1.0);    // w = min((θ/π)^α, 1) = 1 for θ >= π
+    EXPECT_DOUBLE_EQ(g.cut_cost[a], g.edge_length[a]);
+  }
+  EXPECT_EQ(convex, 12);
+  EXPECT_EQ(flat, 6);
+}
+
+TEST(DualGraph, NotchedBoxHasExactlyTheInnerCornerConcave) {
+  for (int sub : {1, 3}) {
+    const TriangleMesh box = make_notched_box(sub);
+    const DualGraph g = build_dual_graph(box);
+    EXPECT_EQ(g.num_components, 1);
+    int concave = 0;
+    for (int a = 0; a < g.num_arcs(); ++a) {
+      if (g.dihedral_angle[a] < kPi - 1e-9) {
+        ++concave;
+        const Vec3& p = box.vertices[g.arc_vertices[a][0]];
+        const Vec3& q = box.vertices[g.arc_vertices[a][1]];
+        // The concave edge runs along x = 1, y = 1.
+        EXPECT_NEAR(p.x(), 1.0, 1e-12);
+        EXPECT_NEAR(p.y(), 1.0, 1e-12);
+        EXPECT_NEAR(q.x(), 1.0, 1e-12);
+        EXPECT_NEAR(q.y(), 1.0, 1e-12);
+        EXPECT_NEAR(g.dihedral_angle[a], 0.5 * kPi, 1e-12);
+        EXPECT_NEAR(g.concavity_weight[a], std::pow(0.5, 10), 1e-15);
+        EXPECT_NEAR(g.cut_cost[a], g.edge_length[a] * std::pow(0.5, 10), 1e-15);
+        const Vec3 c0 = g.node_centroid[g.arc_nodes[a][0]], c1 = g.node_centroid[g.arc_nodes[a][1]];
+        EXPECT_NEAR(g.traversal_cost[a], (c0 - c1).norm() * 1024.0, 1e-9);
+      }
+    }
+    EXPECT_EQ(concave, sub);  // one concave edge per subdivision step along z
+  }
+}
+
+TEST(DualGraph, FlatGridIsFlatEverywhere) {
+  const TriangleMesh grid = make_flat_grid(6, 4);
+  MeshSummary s;
+  const DualGraph g = build_dual_graph(grid, {}, &s);
+  EXPECT_EQ(g.num_nodes(), 48);
+  EXPECT_EQ(s.boundary_edges, 2 * (6 + 4));
+  EXPECT_EQ(g.num_arcs(), static_cast<int>(s.edges - s.boundary_edges));
+  for (int a = 0; a < g.num_arcs(); ++a) {
+    EXPECT_NEAR(g.dihedral_angle[a], kPi, 1e-12);
+    EXPECT_DOUBLE_EQ(g.concavity_weight[a], 1.0);
+  }
+}
+
+TEST(DualGraph, AlphaShapesTheConcavityWeight) {
+  DualGraphOptions o;
+  EXPECT_DOUBLE_EQ(concavity_weight(kPi, o), 1.0);
+  EXPECT_DOUBLE_EQ(concavity_weight(1.5 * kPi, o), 1.0);
+  EXPECT_NEAR(concavity_weight(0.5 * kPi, o), 1.0 / 1024, 1e-15);
+  o.alpha = 2;
+  EXPECT_NEAR(concavity_weight(0.5 * kPi, o), 0.25, 1e-15);
+  o.alpha = 10;
+  EXPECT_DOUBLE_EQ(concavity_weight(0.0, o), o.min_concavity_weight);  // floor keeps costs finite
+  o.alpha = -1;
+  EXPECT_THROW(build_dual_graph(make_cube(1), o), InvalidArgumentError);
+}
+
+TEST(DualGraph, CsrAdjacencyIsSymmetricAndConsistent) {
+  const DualGraph g = build_dual_graph(make_dumbbell(40, 16));
+  for (int u = 0; u < g.num_nodes(); ++u) {
+    const auto nb = g.neighbors_of(u);
+    const auto ar = g.arcs_of(u);
+    for (size_t k = 0; k < nb.size(); ++k) {
+      EXPECT_EQ(g.other_node(ar[k], u), nb[k]);
+      EXPECT_DOUBLE_EQ(g.incident_traversal_cost[g.offsets[u] + k], g.traversal_cost[ar[k]]);
+    }
+  }
+  for (int a = 0; a < g.num_arcs(); ++a) {
+    EXPECT_LT(g.arc_nodes[a][0], g.arc_nodes[a][1]);
+    EXPECT_LT(g.arc_vertices[a][0], g.arc_vertices[a][1]);
+  }
+  double area = 0;
+  for (double x : g.node_area) area += x;
+  EXPECT_NEAR(area, g.total_area, 1e-9);
+}
+
+TEST(DualGraph, DuplicateFacesShareANode) {
+  const TriangleMesh m = read_mesh(test::data_path("corpus/duplicate_face.off"));
+  const DualGraph g = build_dual_graph(m);
+  EXPECT_EQ(g.num_nodes(), 4);
+  EXPECT_EQ(g.num_input_faces, 5);
+  EXPECT_EQ(g.node_of_face[4], g.node_of_face[0]);  // face 4 repeats face 0 (reversed)
+  EXPECT_EQ(g.num_arcs(), 6);
+  const std::vector<int> labels = labels_per_face(g, {7, 8, 9, 10});
+  EXPECT_EQ(labels, (std::vector<int>{7, 8, 9, 10, 7}));
+}
+
+TEST(DualGraph, InconsistentOrientationKeepsTrueAngles) {
+  // The tetrahedron with one face flipped has the same dihedral angles as the
+  // consistently oriented one.
+  const DualGraph good = build_dual_graph(read_mesh(test::data_path("corpus/tetra_comments.off")));
+  const DualGraph bad = build_dual_graph(read_mesh(test::data_path("corpus/inconsistent_orientation.off")));
+  ASSERT_EQ(good.num_arcs(), bad.num_arcs());
+  for (int a = 0; a < good.num_arcs(); ++a) EXPECT_NEAR(good.dihedral_angle[a], bad.dihedral_angle[a], 1e-12);
+}
+
+TEST(DualGraph, InducedSubgraphKeepsArcGeometry) {
+  const DualGraph g = build_dual_graph(make_dumbbell(40, 16));
+  std::vector<int> half;
+  for (int u = 0; u < g.num_nodes(); ++u) {
+    if (g.node_centroid[u].z() > 0) half.push_back(u);
+  }
+  const InducedSubgraph sub = induced_subgraph(g, half);
+  EXPECT_EQ(sub.graph.num_nodes(), static_cast<int>(half.size()));
+  EXPECT_EQ(sub.graph.num_components, 1);
+  for (int a = 0; a < sub.graph.num_arcs(); ++a) {
+    const int pa = sub.parent_arc[a];
+    EXPECT_EQ(sub.graph.arc_vertices[a], g.arc_vertices[pa]);
+    EXPECT_DOUBLE_EQ(sub.graph.cut_cost[a], g.cut_cost[pa]);
+    EXPECT_EQ(sub.parent_node[sub.graph.arc_nodes[a][0]], g.arc_nodes[pa][0]);
+  }
+  EXPECT_THROW(induced_subgraph(g, {0, 0}), InvalidArgumentError);
+}
+
+}  // namespace
+}  // namespace randcuts

@@ -1,0 +1,79 @@
+#include "tests/test_support.h"
+
+#include "algorithms/mesh_io.h"
+#include "algorithms/random.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <sys/wait.h>
+
+namespace randcuts::test {
+
+std::string data_path(const std::string& name) { return std::string(RANDCUTS_TEST_DATA_DIR) + "/" + name; }
+std::string source_path(const std::string& relative) { return std::string(RANDCUTS_SOURCE_DIR) + "/" + relative; }
+
+std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("randcuts-test-" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+TriangleMesh off_mesh(const std::string& text) { return read_mesh_from_buffer(text, MeshFormat::Off, "test.off"); }
+
+DualGraph random_graph(int n, int extra_arcs, uint64_t seed) {
+  Rng rng(seed);
+  DualGraph g;
+  g.node_area.assign(n, 1.0);
+  g.node_centroid.assign(n, Vec3::Zero());
+  g.node_face.resize(n);
+  for (int i = 0; i < n; ++i) g.node_face[i] = i;
+  std::set<std::pair<int, int>> seen;
+  auto add = [&](int u, int v) {
+    if (u == v) return;
+    if (u > v) std::swap(u, v);
+    if (!seen.insert({u, v}).second) return;
+    g.arc_nodes.push_back({u, v});
+    g.arc_vertices.push_back({u, v});
+  };
+  for (int i = 1; i < n; ++i) add(static_cast<int>(uniform_index(rng, i)), i);
+  for (int k = 0; k < extra_arcs; ++k) add(static_cast<int>(uniform_index(rng, n)), static_cast<int>(uniform_index(rng, n)));
+  const int na = g.num_arcs();
+  g.edge_length.assign(na, 1.0);
+  g.dihedral_angle.assign(na, 3.14159);
+  g.concavity_weight.assign(na, 1.0);
+  g.cut_cost.assign(na, 1.0);
+  g.traversal_cost.assign(na, 1.0);
+  g.total_area = n;
+  g.num_input_faces = n;
+  g.node_of_face = g.node_face;
+  rebuild_topology(g);
+  return g;
+}
+
+CliResult run_cli(const std::string& args) {
+  const char* cli = std::getenv("RANDCUTS_CLI");
+  const std::string binary = cli ? cli : RANDCUTS_CLI;
+  const std::string dir = temp_dir("cli-capture");
+  const std::string out_path = dir + "/out.txt", err_path = dir + "/err.txt";
+  const std::string cmd = "'" + binary + "' " + args + " >'" + out_path + "' 2>'" + err_path + "'";
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  r.out = slurp(out_path);
+  r.err = slurp(err_path);
+  return r;
+}
+
+}  // namespace randcuts::test

@@ -1,0 +1,32 @@
+// Helpers shared by the tests.
+#pragma once
+
+#include "algorithms/dual_graph.h"
+#include "algorithms/mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace randcuts::test {
+
+// Path of a file under tests/data.
+std::string data_path(const std::string& name);
+// Path of a file in the source tree.
+std::string source_path(const std::string& relative);
+// A fresh temporary directory for one test.
+std::string temp_dir(const std::string& name);
+
+// Parses an OFF file given as text.
+TriangleMesh off_mesh(const std::string& text);
+
+// A random connected graph with `n` nodes (a spanning tree plus extra arcs).
+DualGraph random_graph(int n, int extra_arcs, uint64_t seed);
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+// Runs the randcuts binary with `args` (a shell-quoted argument string).
+CliResult run_cli(const std::string& args);
+
+}  // namespace randcuts::test
