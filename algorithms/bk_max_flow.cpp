@@ -12,123 +12,144 @@ constexpr int kInfiniteDistance = std::numeric_limits<int>::max();
 BoykovKolmogorovFlow::BoykovKolmogorovFlow(const DualGraph& graph) : graph_(graph) {
   const int n = graph.num_nodes();
   const int m = static_cast<int>(graph.neighbor.size());
-  sister_.assign(m, -1);
+  node_.assign(n + 1, Node{0, kNone, 0, 0, -1, 0});
+  for (int u = 0; u <= n; ++u) node_[u].first = graph.offsets[u];
+  arc_.resize(m);
   owner_.resize(m);
-  // Incidences of one arc come in pairs: record where each arc was seen first.
   std::vector<int> first_incidence(graph.num_arcs(), -1);
   for (int u = 0; u < n; ++u) {
     for (int k = graph.offsets[u]; k < graph.offsets[u + 1]; ++k) {
       owner_[k] = u;
+      arc_[k].head = graph.neighbor[k];
       const int a = graph.incident_arc[k];
       if (first_incidence[a] < 0) {
         first_incidence[a] = k;
       } else {
-        sister_[k] = first_incidence[a];
-        sister_[first_incidence[a]] = k;
+        arc_[k].sister = first_incidence[a];
+        arc_[first_incidence[a]].sister = k;
       }
     }
   }
-  residual_.assign(m, 0);
-  parent_.assign(n, kNone);
-  is_sink_.assign(n, 0);
-  timestamp_.assign(n, 0);
-  dist_.assign(n, 0);
-  next_.assign(n, -1);
+  orphans_.assign(std::max(n, 1), 0);
+}
+
+void BoykovKolmogorovFlow::push_orphan_front(int u) {
+  orphan_head_ = (orphan_head_ + orphans_.size() - 1) % orphans_.size();
+  orphans_[orphan_head_] = u;
+  ++orphan_size_;
+}
+
+void BoykovKolmogorovFlow::push_orphan_back(int u) {
+  orphans_[(orphan_head_ + orphan_size_) % orphans_.size()] = u;
+  ++orphan_size_;
+}
+
+int BoykovKolmogorovFlow::pop_orphan() {
+  const int u = orphans_[orphan_head_];
+  orphan_head_ = (orphan_head_ + 1) % orphans_.size();
+  --orphan_size_;
+  return u;
 }
 
 void BoykovKolmogorovFlow::set_active(int u) {
-  if (next_[u] >= 0) return;
-  if (queue_last_ >= 0) next_[queue_last_] = u;
+  if (node_[u].next >= 0) return;
+  if (queue_last_ >= 0) node_[queue_last_].next = u;
   else queue_first_ = u;
   queue_last_ = u;
-  next_[u] = u;
+  node_[u].next = u;
 }
 
 int BoykovKolmogorovFlow::next_active() {
   while (queue_first_ >= 0) {
     const int u = queue_first_;
-    if (next_[u] == u) {
+    Node& nu = node_[u];
+    if (nu.next == u) {
       queue_first_ = queue_last_ = -1;
     } else {
-      queue_first_ = next_[u];
+      queue_first_ = nu.next;
     }
-    next_[u] = -1;
-    if (parent_[u] != kNone) return u;  // skip nodes that became free
+    nu.next = -1;
+    if (nu.parent != kNone) return u;  // skip nodes that became free
   }
   return -1;
 }
 
 int64_t BoykovKolmogorovFlow::solve(const std::vector<int64_t>& capacity, int s, int t) {
-  const int m = static_cast<int>(residual_.size());
-  for (int k = 0; k < m; ++k) residual_[k] = capacity[graph_.incident_arc[k]];
-  std::fill(parent_.begin(), parent_.end(), kNone);
-  std::fill(next_.begin(), next_.end(), -1);
-  std::fill(timestamp_.begin(), timestamp_.end(), 0);
-  std::fill(dist_.begin(), dist_.end(), 0);
+  const int n = graph_.num_nodes();
+  const int m = static_cast<int>(arc_.size());
+  const int* incident_arc = graph_.incident_arc.data();
+  for (int k = 0; k < m; ++k) arc_[k].residual = capacity[incident_arc[k]];
+  for (int u = 0; u < n; ++u) {
+    Node& nu = node_[u];
+    nu.parent = kNone;
+    nu.timestamp = 0;
+    nu.dist = 0;
+    nu.next = -1;
+  }
   queue_first_ = queue_last_ = -1;
-  orphans_.clear();
+  orphan_head_ = orphan_size_ = 0;
   time_ = 0;
-  parent_[s] = kTerminal;
-  is_sink_[s] = 0;
-  dist_[s] = 1;
-  set_active(s);
-  parent_[t] = kTerminal;
-  is_sink_[t] = 1;
-  dist_[t] = 1;
-  set_active(t);
+  for (int terminal : {s, t}) {
+    Node& nt = node_[terminal];
+    nt.parent = kTerminal;
+    nt.is_sink = terminal == t;
+    nt.dist = 1;
+    set_active(terminal);
+  }
 
-  int64_t flow = 0;
   int current = -1;
-  const int* offsets = graph_.offsets.data();
-  const int* head = graph_.neighbor.data();
   for (;;) {
     int u = current;
     if (u >= 0) {
       current = -1;
-      if (parent_[u] == kNone) u = -1;
+      if (node_[u].parent == kNone) u = -1;
     }
     if (u < 0) {
       u = next_active();
       if (u < 0) break;
     }
-    // Growth: look for a path from the tree of u into the other tree.
+    // Growth: extend u's tree by free neighbours; stop at the other tree.
+    const Node nu = node_[u];
+    const int end = node_[u + 1].first;
     int middle = -1;
-    if (!is_sink_[u]) {
-      for (int k = offsets[u]; k < offsets[u + 1]; ++k) {
-        if (residual_[k] == 0) continue;
-        const int v = head[k];
-        if (parent_[v] == kNone) {
-          is_sink_[v] = 0;
-          parent_[v] = sister_[k];
-          timestamp_[v] = timestamp_[u];
-          dist_[v] = dist_[u] + 1;
-          set_active(v);
-        } else if (is_sink_[v]) {
+    if (!nu.is_sink) {
+      for (int k = nu.first; k < end; ++k) {
+        const Arc& a = arc_[k];
+        if (a.residual == 0) continue;
+        Node& nv = node_[a.head];
+        if (nv.parent == kNone) {
+          nv.is_sink = 0;
+          nv.parent = a.sister;
+          nv.timestamp = nu.timestamp;
+          nv.dist = nu.dist + 1;
+          set_active(a.head);
+        } else if (nv.is_sink) {
           middle = k;
           break;
-        } else if (timestamp_[v] <= timestamp_[u] && dist_[v] > dist_[u]) {
-          parent_[v] = sister_[k];
-          timestamp_[v] = timestamp_[u];
-          dist_[v] = dist_[u] + 1;
+        } else if (nv.timestamp <= nu.timestamp && nv.dist > nu.dist) {
+          nv.parent = a.sister;
+          nv.timestamp = nu.timestamp;
+          nv.dist = nu.dist + 1;
         }
       }
     } else {
-      for (int k = offsets[u]; k < offsets[u + 1]; ++k) {
-        if (residual_[sister_[k]] == 0) continue;
-        const int v = head[k];
-        if (parent_[v] == kNone) {
-          is_sink_[v] = 1;
-          parent_[v] = sister_[k];
-          timestamp_[v] = timestamp_[u];
-          dist_[v] = dist_[u] + 1;
-          set_active(v);
-        } else if (!is_sink_[v]) {
-          middle = sister_[k];
+      for (int k = nu.first; k < end; ++k) {
+        const Arc& a = arc_[k];
+        if (arc_[a.sister].residual == 0) continue;
+        Node& nv = node_[a.head];
+        if (nv.parent == kNone) {
+          nv.is_sink = 1;
+          nv.parent = a.sister;
+          nv.timestamp = nu.timestamp;
+          nv.dist = nu.dist + 1;
+          set_active(a.head);
+        } else if (!nv.is_sink) {
+          middle = a.sister;
           break;
-        } else if (timestamp_[v] <= timestamp_[u] && dist_[v] > dist_[u]) {
-          parent_[v] = sister_[k];
-          timestamp_[v] = timestamp_[u];
-          dist_[v] = dist_[u] + 1;
+        } else if (nv.timestamp <= nu.timestamp && nv.dist > nu.dist) {
+          nv.parent = a.sister;
+          nv.timestamp = nu.timestamp;
+          nv.dist = nu.dist + 1;
         }
       }
     }
@@ -136,171 +157,126 @@ int64_t BoykovKolmogorovFlow::solve(const std::vector<int64_t>& capacity, int s,
     if (middle < 0) continue;
     current = u;  // u may have more paths: continue with it
     augment(middle);
-    // Adoption.
-    while (!orphans_.empty()) {
-      const int o = orphans_.front();
-      orphans_.pop_front();
-      if (is_sink_[o]) adopt_sink_orphan(o);
-      else adopt_source_orphan(o);
+    while (orphan_size_ > 0) {
+      const int o = pop_orphan();
+      if (node_[o].is_sink) adopt<true>(o);
+      else adopt<false>(o);
     }
   }
-  // Flow value = total pushed out of s (residual bookkeeping avoids a separate counter).
-  for (int k = offsets[s]; k < offsets[s + 1]; ++k) flow += capacity[graph_.incident_arc[k]] - residual_[k];
+  int64_t flow = 0;
+  for (int k = node_[s].first; k < node_[s + 1].first; ++k) flow += capacity[incident_arc[k]] - arc_[k].residual;
   return flow;
 }
 
+void BoykovKolmogorovFlow::source_side(std::vector<char>& side) const {
+  const int n = graph_.num_nodes();
+  side.assign(n, 0);
+  for (int u = 0; u < n; ++u) side[u] = node_[u].parent != kNone && !node_[u].is_sink;
+}
+
 void BoykovKolmogorovFlow::augment(int middle) {
-  const int* head = graph_.neighbor.data();
-  int64_t b = residual_[middle];
+  int64_t b = arc_[middle].residual;
   for (int v = owner_[middle];;) {
-    const int a = parent_[v];
+    const int a = node_[v].parent;
     if (a == kTerminal) break;
-    b = std::min(b, residual_[sister_[a]]);
-    v = head[a];
+    b = std::min(b, arc_[arc_[a].sister].residual);
+    v = arc_[a].head;
   }
-  for (int v = head[middle];;) {
-    const int a = parent_[v];
+  for (int v = arc_[middle].head;;) {
+    const int a = node_[v].parent;
     if (a == kTerminal) break;
-    b = std::min(b, residual_[a]);
-    v = head[a];
+    b = std::min(b, arc_[a].residual);
+    v = arc_[a].head;
   }
-  residual_[middle] -= b;
-  residual_[sister_[middle]] += b;
+  arc_[middle].residual -= b;
+  arc_[arc_[middle].sister].residual += b;
   for (int v = owner_[middle];;) {  // source tree: flow runs parent -> v
-    const int a = parent_[v];
+    const int a = node_[v].parent;
     if (a == kTerminal) break;
-    residual_[a] += b;
-    residual_[sister_[a]] -= b;
-    const int next = head[a];
-    if (residual_[sister_[a]] == 0) {
-      parent_[v] = kOrphan;
-      orphans_.push_front(v);
+    Arc& up = arc_[a];
+    Arc& down = arc_[up.sister];
+    up.residual += b;
+    down.residual -= b;
+    const int next = up.head;
+    if (down.residual == 0) {
+      node_[v].parent = kOrphan;
+      push_orphan_front(v);
     }
     v = next;
   }
-  for (int v = head[middle];;) {  // sink tree: flow runs v -> parent
-    const int a = parent_[v];
+  for (int v = arc_[middle].head;;) {  // sink tree: flow runs v -> parent
+    const int a = node_[v].parent;
     if (a == kTerminal) break;
-    residual_[a] -= b;
-    residual_[sister_[a]] += b;
-    const int next = head[a];
-    if (residual_[a] == 0) {
-      parent_[v] = kOrphan;
-      orphans_.push_front(v);
+    Arc& up = arc_[a];
+    up.residual -= b;
+    arc_[up.sister].residual += b;
+    const int next = up.head;
+    if (up.residual == 0) {
+      node_[v].parent = kOrphan;
+      push_orphan_front(v);
     }
     v = next;
   }
 }
 
-void BoykovKolmogorovFlow::adopt_source_orphan(int u) {
-  const int* offsets = graph_.offsets.data();
-  const int* head = graph_.neighbor.data();
+// Finds u a new parent in its own tree (one whose path reaches the terminal),
+// preferring the shortest; otherwise frees u and orphans its children.
+template <bool kSink>
+void BoykovKolmogorovFlow::adopt(int u) {
+  const int begin = node_[u].first, end = node_[u + 1].first;
   int best = -1, best_dist = kInfiniteDistance;
-  for (int k = offsets[u]; k < offsets[u + 1]; ++k) {
-    if (residual_[sister_[k]] == 0) continue;  // need residual v -> u
-    int v = head[k];
-    if (is_sink_[v] || parent_[v] == kNone) continue;
-    // Does v still hang from the source? Walk up, using timestamps as a cache.
+  for (int k = begin; k < end; ++k) {
+    // Source tree: flow must be able to reach u from v (residual v -> u);
+    // sink tree: from u to v.
+    if ((kSink ? arc_[k].residual : arc_[arc_[k].sister].residual) == 0) continue;
+    const int v = arc_[k].head;
+    if (static_cast<bool>(node_[v].is_sink) != kSink || node_[v].parent == kNone) continue;
     int d = 0;
     for (int w = v;;) {
-      if (timestamp_[w] == time_) {
-        d += dist_[w];
+      Node& nw = node_[w];
+      if (nw.timestamp == time_) {
+        d += nw.dist;
         break;
       }
-      const int a = parent_[w];
+      const int a = nw.parent;
       ++d;
       if (a == kTerminal) {
-        timestamp_[w] = time_;
-        dist_[w] = 1;
+        nw.timestamp = time_;
+        nw.dist = 1;
         break;
       }
       if (a == kOrphan) {
         d = kInfiniteDistance;
         break;
       }
-      w = head[a];
+      w = arc_[a].head;
     }
     if (d == kInfiniteDistance) continue;
     if (d < best_dist) {
       best = k;
       best_dist = d;
     }
-    for (int w = v; timestamp_[w] != time_; w = head[parent_[w]]) {
-      timestamp_[w] = time_;
-      dist_[w] = d--;
+    for (int w = v; node_[w].timestamp != time_; w = arc_[node_[w].parent].head) {
+      node_[w].timestamp = time_;
+      node_[w].dist = d--;
     }
   }
   if (best >= 0) {
-    parent_[u] = best;
-    timestamp_[u] = time_;
-    dist_[u] = best_dist + 1;
+    node_[u].parent = best;
+    node_[u].timestamp = time_;
+    node_[u].dist = best_dist + 1;
     return;
   }
-  parent_[u] = kNone;  // u becomes free
-  for (int k = offsets[u]; k < offsets[u + 1]; ++k) {
-    const int v = head[k];
-    if (is_sink_[v] || parent_[v] == kNone) continue;
-    if (residual_[sister_[k]] > 0) set_active(v);
-    const int a = parent_[v];
-    if (a != kTerminal && a != kOrphan && head[a] == u) {
-      parent_[v] = kOrphan;
-      orphans_.push_back(v);
-    }
-  }
-}
-
-void BoykovKolmogorovFlow::adopt_sink_orphan(int u) {
-  const int* offsets = graph_.offsets.data();
-  const int* head = graph_.neighbor.data();
-  int best = -1, best_dist = kInfiniteDistance;
-  for (int k = offsets[u]; k < offsets[u + 1]; ++k) {
-    if (residual_[k] == 0) continue;  // need residual u -> v
-    int v = head[k];
-    if (!is_sink_[v] || parent_[v] == kNone) continue;
-    int d = 0;
-    for (int w = v;;) {
-      if (timestamp_[w] == time_) {
-        d += dist_[w];
-        break;
-      }
-      const int a = parent_[w];
-      ++d;
-      if (a == kTerminal) {
-        timestamp_[w] = time_;
-        dist_[w] = 1;
-        break;
-      }
-      if (a == kOrphan) {
-        d = kInfiniteDistance;
-        break;
-      }
-      w = head[a];
-    }
-    if (d == kInfiniteDistance) continue;
-    if (d < best_dist) {
-      best = k;
-      best_dist = d;
-    }
-    for (int w = v; timestamp_[w] != time_; w = head[parent_[w]]) {
-      timestamp_[w] = time_;
-      dist_[w] = d--;
-    }
-  }
-  if (best >= 0) {
-    parent_[u] = best;
-    timestamp_[u] = time_;
-    dist_[u] = best_dist + 1;
-    return;
-  }
-  parent_[u] = kNone;
-  for (int k = offsets[u]; k < offsets[u + 1]; ++k) {
-    const int v = head[k];
-    if (!is_sink_[v] || parent_[v] == kNone) continue;
-    if (residual_[k] > 0) set_active(v);
-    const int a = parent_[v];
-    if (a != kTerminal && a != kOrphan && head[a] == u) {
-      parent_[v] = kOrphan;
-      orphans_.push_back(v);
+  node_[u].parent = kNone;  // u becomes free
+  for (int k = begin; k < end; ++k) {
+    const int v = arc_[k].head;
+    Node& nv = node_[v];
+    if (static_cast<bool>(nv.is_sink) != kSink || nv.parent == kNone) continue;
+    if ((kSink ? arc_[k].residual : arc_[arc_[k].sister].residual) > 0) set_active(v);
+    const int a = nv.parent;
+    if (a != kTerminal && a != kOrphan && arc_[a].head == u) {
+      nv.parent = kOrphan;
+      push_orphan_back(v);
     }
   }
 }

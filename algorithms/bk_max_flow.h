@@ -1,13 +1,13 @@
 // Boykov-Kolmogorov max-flow (Boykov & Kolmogorov, PAMI 2004) written for
-// the dual graph's CSR arrays: no per-solve allocation, residuals stored per
-// incidence next to the adjacency. Used by MinCutSolver as the default back
-// end; Boost.Graph's implementation stays available for comparison.
+// the dual graph's CSR layout: built once per graph, no allocation per solve,
+// node and incidence data packed so one cache line serves each visit. Used by
+// MinCutSolver as the default back end; Boost.Graph's implementation stays
+// available for comparison.
 #pragma once
 
 #include "algorithms/dual_graph.h"
 
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 namespace randcuts {
@@ -16,31 +16,47 @@ class BoykovKolmogorovFlow {
  public:
   explicit BoykovKolmogorovFlow(const DualGraph& graph);
 
-  // Max flow from s to t with one capacity per undirected arc. Afterwards
-  // residual_from(k) is the residual of incidence k (arc from the node that
-  // owns k to neighbor[k]).
+  // Max flow from s to t with one capacity per undirected arc.
   int64_t solve(const std::vector<int64_t>& capacity, int s, int t);
-  int64_t residual(int incidence) const { return residual_[incidence]; }
+
+  // After solve(): 1 for the nodes of the final source tree, which are exactly
+  // the nodes reachable from s in the residual network (the minimal source side).
+  void source_side(std::vector<char>& side) const;
+  // Residual capacity of incidence k (from its node to graph.neighbor[k]).
+  int64_t residual(int incidence) const { return arc_[incidence].residual; }
 
  private:
   static constexpr int kNone = -1, kTerminal = -2, kOrphan = -3;
+  struct Node {
+    int first;   // first incidence (CSR offset)
+    int parent;  // incidence from this node to its tree parent, or kNone/kTerminal/kOrphan
+    int timestamp;
+    int dist;
+    int next;    // active list link (next == self marks the tail), -1 = inactive
+    int is_sink;
+  };
+  struct Arc {
+    int64_t residual;
+    int head;
+    int sister;  // incidence of the opposite direction
+  };
   void set_active(int u);
   int next_active();
-  void augment(int middle);  // middle: incidence from a source-tree node to a sink-tree node
-  void adopt_source_orphan(int u);
-  void adopt_sink_orphan(int u);
+  void augment(int middle);
+  template <bool kSink>
+  void adopt(int u);
 
   const DualGraph& graph_;
-  std::vector<int> sister_;     // incidence of the opposite direction
-  std::vector<int> owner_;      // node owning each incidence
-  std::vector<int64_t> residual_;
-  std::vector<int> parent_;     // incidence from node to its tree parent, or kNone/kTerminal/kOrphan
-  std::vector<char> is_sink_;
-  std::vector<int> timestamp_, dist_;
-  std::vector<int> next_;       // active list (next_[u] == u marks the tail), -1 = inactive
+  std::vector<Node> node_;    // n + 1 entries (sentinel carries the end offset)
+  std::vector<Arc> arc_;
+  std::vector<int> owner_;    // node owning each incidence
   int queue_first_ = -1, queue_last_ = -1;
-  std::deque<int> orphans_;
+  std::vector<int> orphans_;  // ring buffer of orphans
+  size_t orphan_head_ = 0, orphan_size_ = 0;
   int time_ = 0;
+  void push_orphan_front(int u);
+  void push_orphan_back(int u);
+  int pop_orphan();
 };
 
 }  // namespace randcuts

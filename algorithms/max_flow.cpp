@@ -102,7 +102,6 @@ struct MinCutSolver::Impl {
 
   // Residual capacity along incidence k (from its node to the other end of its arc).
   int64_t residual_from(int k, int u) const {
-    if (csr_bk) return csr_bk->residual(k);
     const int a = graph.incident_arc[k];
     const bool from_first = graph.arc_nodes[a][0] == u;
     int64_t r = net[from_first ? forward[a] : backward[a]].residual;
@@ -125,12 +124,12 @@ int64_t MinCutSolver::solve(const std::vector<int64_t>& capacity, int s, int t, 
   if (s == t || s < 0 || t < 0 || s >= g.num_nodes() || t >= g.num_nodes()) {
     throw InvalidArgumentError("MinCutSolver: source and sink must be two distinct nodes");
   }
-  int64_t flow = 0;
   if (m.csr_bk) {
-    flow = m.csr_bk->solve(capacity, s, t);
-  } else {
-    flow = solve_boost(m, capacity, s, t);
+    const int64_t flow = m.csr_bk->solve(capacity, s, t);
+    m.csr_bk->source_side(source_side);  // its source tree is the residual reachability set
+    return flow;
   }
+  const int64_t flow = solve_boost(m, capacity, s, t);
   // Minimal source side: nodes reachable from s through unsaturated edges.
   source_side.assign(g.num_nodes(), 0);
   source_side[s] = 1;

@@ -73,6 +73,26 @@ TriangleMesh make_voxel_shape(const std::vector<std::array<int, 3>>& cells, int 
   return mesh;
 }
 
+TriangleMesh subdivide_midpoint(const TriangleMesh& mesh) {
+  TriangleMesh out;
+  out.vertices = mesh.vertices;
+  std::map<std::pair<int, int>, int> midpoint;
+  auto mid = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    const auto [it, inserted] = midpoint.emplace(key, out.num_vertices());
+    if (inserted) out.vertices.push_back(0.5 * (mesh.vertices[a] + mesh.vertices[b]));
+    return it->second;
+  };
+  for (const Triangle& t : mesh.faces) {
+    const int ab = mid(t[0], t[1]), bc = mid(t[1], t[2]), ca = mid(t[2], t[0]);
+    add_triangle(out, t[0], ab, ca);
+    add_triangle(out, ab, t[1], bc);
+    add_triangle(out, ca, bc, t[2]);
+    add_triangle(out, ab, bc, ca);
+  }
+  return out;
+}
+
 TriangleMesh make_cube(int n) { return make_voxel_shape({{0, 0, 0}}, n); }
 
 TriangleMesh make_notched_box(int subdivisions) {

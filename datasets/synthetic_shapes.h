@@ -15,6 +15,10 @@ namespace randcuts {
 // Cells must not touch along an edge only (that would be non-manifold).
 TriangleMesh make_voxel_shape(const std::vector<std::array<int, 3>>& cells, int subdivisions = 1);
 
+// Midpoint subdivision: every triangle becomes 4 (new vertices shared along
+// edges). The surface is unchanged; face count x4.
+TriangleMesh subdivide_midpoint(const TriangleMesh& mesh);
+
 // A unit cube subdivided into n x n quads per side (12 n^2 triangles).
 TriangleMesh make_cube(int n = 1);
 

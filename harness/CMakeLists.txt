@@ -19,3 +19,13 @@ target_link_libraries(randcuts_harness PUBLIC randcuts_registry randcuts_adapter
 
 add_executable(randcuts main.cpp)
 target_link_libraries(randcuts PRIVATE randcuts_harness)
+
+if(RANDCUTS_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(randcuts_benchmarks
+    benchmarks/bench_dual_graph.cpp
+    benchmarks/bench_segmenters.cpp
+  )
+  target_link_libraries(randcuts_benchmarks PRIVATE randcuts_harness benchmark::benchmark_main)
+  target_compile_definitions(randcuts_benchmarks PRIVATE RANDCUTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
