@@ -2,6 +2,7 @@ add_library(randcuts_harness STATIC
   cli.cpp
   cli_common.cpp
   cmd_compare.cpp
+  cmd_eval.cpp
   cmd_graph.cpp
   cmd_info.cpp
   cmd_list.cpp
@@ -10,11 +11,14 @@ add_library(randcuts_harness STATIC
   cmd_segment.cpp
   metrics.cpp
   outputs.cpp
+  evaluation.cpp
   provenance.cpp
+  reports_bridge.cpp
   segment_pipeline.cpp
 )
 add_dependencies(randcuts_harness randcuts_revision)
 target_include_directories(randcuts_harness PUBLIC ${RANDCUTS_GENERATED_DIR})
+target_compile_definitions(randcuts_harness PRIVATE RANDCUTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(randcuts_harness PUBLIC randcuts_registry randcuts_adapters randcuts_datasets CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(randcuts main.cpp)

@@ -170,6 +170,9 @@ SegmentationMetrics compare_segmentations(const MetricMesh& mesh, const std::vec
     double dh12 = total, dh21 = total;
     for (double x : best_for_2) dh12 -= x;
     for (double x : best_for_1) dh21 -= x;
+    // Clamp round-off (area - sum of the same areas can come out as -1e-17).
+    dh12 = std::max(dh12, 0.0);
+    dh21 = std::max(dh21, 0.0);
     m.hamming = total > 0 ? (dh12 + dh21) / (2 * total) : 0.0;
     m.hamming_rm = total > 0 ? dh12 / total : 0.0;
     m.hamming_rf = total > 0 ? dh21 / total : 0.0;

@@ -16,6 +16,8 @@ set(RANDCUTS_TESTS
   test_registry
   test_outputs
   test_cli
+  test_metrics
+  test_eval
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)

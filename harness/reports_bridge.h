@@ -1,0 +1,13 @@
+// Runs a table script of reports/tables/ on a CSV the C++ side wrote: C++
+// emits data, Python formats tables.
+#pragma once
+
+#include <string>
+
+namespace randcuts {
+
+// Returns false (after a one-line note on stderr) when no Python 3 with the
+// script is available; the CSV is the primary output either way.
+bool render_table(const std::string& script, const std::string& input_csv, const std::string& output_md);
+
+}  // namespace randcuts

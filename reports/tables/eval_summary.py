@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""Markdown (and optionally LaTeX) tables from an eval summary.csv.
+
+  eval_summary.py summary.csv -o summary.md [--latex summary.tex]
+
+Overall table: one row per method with all four benchmark metrics (lower is
+better), segment counts and time per mesh; then Rand Index per category.
+Standard library only.
+"""
+import argparse
+import csv
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from rclib.tables import markdown_table, latex_table  # noqa: E402
+
+METRICS = [("cut_discrepancy", "CD"), ("hamming", "HD"), ("hamming_rm", "Rm"), ("hamming_rf", "Rf"),
+           ("rand_index", "RI"), ("gce", "GCE"), ("lce", "LCE"), ("gce_area", "GCEa"), ("lce_area", "LCEa")]
+REFERENCES = ["Human", "None", "Every"]
+
+
+def fmt(x, digits=3):
+    return "" if x in ("", None) else f"{float(x):.{digits}f}"
+
+
+def order_methods(methods):
+    refs = [m for m in REFERENCES if m in methods]
+    return [m for m in methods if m not in REFERENCES] + refs
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("summary")
+    p.add_argument("-o", "--output", required=True)
+    p.add_argument("--latex")
+    args = p.parse_args(argv)
+    with open(args.summary) as f:
+        rows = list(csv.DictReader(f))
+    overall = {r["method"]: r for r in rows if r["category"] == "all"}
+    methods = order_methods(list(overall))
+    header = ["Method", "Models"] + [name for _, name in METRICS] + ["Segments", "Human segs", "s / mesh"]
+    body = []
+    for m in methods:
+        r = overall[m]
+        body.append([m, r["models"]] + [fmt(r[key]) for key, _ in METRICS] +
+                    [fmt(r["mean_segments"], 1), fmt(r["mean_human_segments"], 1), fmt(r["mean_seconds"], 2)])
+    categories = sorted({r["category"] for r in rows if r["category"] != "all"})
+    per_cat = {(r["method"], r["category"]): r for r in rows}
+    cat_header = ["Category"] + methods
+    cat_body = [[c] + [fmt(per_cat[(m, c)]["rand_index"]) if (m, c) in per_cat else "" for m in methods]
+                for c in categories]
+    text = ["# Benchmark summary", "",
+            "All metrics: lower is better. CD = Cut Discrepancy, HD = Hamming distance (Rm missing, Rf false alarm), "
+            "RI = 1 - Rand Index, GCE/LCE = consistency errors (a = segEval's area variants).", "",
+            markdown_table(header, body), "", "## Rand Index (1 - RI) per category", "",
+            markdown_table(cat_header, cat_body), ""]
+    with open(args.output, "w") as f:
+        f.write("\n".join(text))
+    if args.latex:
+        with open(args.latex, "w") as f:
+            f.write(latex_table(header, body, caption="Benchmark metrics (lower is better)"))
+
+
+if __name__ == "__main__":
+    main()

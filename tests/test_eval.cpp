@@ -1,0 +1,104 @@
+// `randcuts eval` on a few small models of the development half (skipped
+// without the data): outputs, reference rows, resumption, --jobs invariance.
+#include "datasets/psb.h"
+#include "harness/provenance.h"
+#include "tests/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace randcuts {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
+  std::istringstream in(slurp(path));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::map<std::string, std::string> row;
+    std::string cell;
+    for (size_t i = 0; i < header.size() && std::getline(ls, cell, ','); ++i) row[header[i]] = cell;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class Eval : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    psb_ = psb_dir_from_environment();
+    if (psb_.empty()) GTEST_SKIP() << "PSB data not found: set RANDCUTS_DATA_DIR or RANDCUTS_PSB_DIR (scripts/prepare-data.sh)";
+  }
+  std::string psb_;
+};
+
+TEST_F(Eval, SmallSubsetEndToEnd) {
+  const std::string out = test::temp_dir("eval");
+  const std::string models = "125,341,342";
+  auto r = test::run_cli("eval '" + psb_ + "' --models " + models + " -n 100 --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("[  3/3]"), std::string::npos) << "progress lines";
+  const auto rows = read_csv(out + "/per_mesh.csv");
+  ASSERT_EQ(rows.size(), 12u);  // mincut + Human + None + Every, 3 models each
+  std::map<std::string, double> ri;
+  for (const auto& row : rows) {
+    EXPECT_EQ(std::filesystem::exists(out + "/results/" + row.at("method") + "/" + row.at("id") + ".json"), true);
+    ri[row.at("method")] += std::stod(row.at("rand_index")) / 3;
+    if (row.at("method") == "mincut") {
+      EXPECT_EQ(row.at("segments"), row.at("target_segments"));  // K by model is met
+      EXPECT_TRUE(std::filesystem::exists(out + "/seg/mincut/" + row.at("id") + ".seg"));
+    }
+  }
+  EXPECT_LT(ri["Human"], ri["None"]);
+  EXPECT_LT(ri["mincut"], ri["None"]);
+  EXPECT_LT(ri["mincut"], ri["Every"]);
+  const auto summary = read_csv(out + "/summary.csv");
+  EXPECT_EQ(summary.front().at("method"), "mincut");
+  EXPECT_EQ(summary.front().at("category"), "all");
+  EXPECT_TRUE(std::filesystem::exists(out + "/summary.md"));
+  const Json meta = Json::parse(slurp(out + "/eval.json"));
+  EXPECT_FALSE(meta["interrupted"].get<bool>());
+  const std::string first = slurp(out + "/per_mesh.csv");
+
+  // Resuming: nothing is recomputed, the table is the same.
+  r = test::run_cli("eval '" + psb_ + "' --models " + models + " -n 100 --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("cached"), std::string::npos);
+  EXPECT_EQ(slurp(out + "/per_mesh.csv"), first);
+
+  // A different selection and one job give the same per-model results (seeds derive from the model id).
+  const std::string out2 = test::temp_dir("eval-one-job");
+  r = test::run_cli("eval '" + psb_ + "' --models 342 -n 100 --jobs 1 --references off --out '" + out2 + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(out2 + "/seg/mincut/342.seg"), slurp(out + "/seg/mincut/342.seg"));
+
+  // Changing an option invalidates the cached method row only.
+  r = test::run_cli("eval '" + psb_ + "' --models 125 -n 50 --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("RI"), std::string::npos);
+}
+
+TEST_F(Eval, RejectsBadArguments) {
+  const std::string out = test::temp_dir("eval-bad");
+  EXPECT_EQ(test::run_cli("eval '" + psb_ + "' --models 261 --out '" + out + "'").exit_code, 2);  // Spring: excluded
+  EXPECT_EQ(test::run_cli("eval '" + psb_ + "' --counts sometimes --models 1 --out '" + out + "'").exit_code, 2);
+  EXPECT_EQ(test::run_cli("eval /nonexistent --out '" + out + "'").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace randcuts
