@@ -8,3 +8,8 @@
 RANDCUTS_METHOD(mincut_method)
 RANDCUTS_METHOD(kmeans_method)
 RANDCUTS_METHOD(hierarchical_method)
+// Baselines (baselines/): the paper's comparisons.
+RANDCUTS_METHOD(typical_cuts_method)
+RANDCUTS_METHOD(spectral_method)
+RANDCUTS_METHOD(sdf_method)
+RANDCUTS_METHOD(concavity_method)

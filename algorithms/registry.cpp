@@ -16,14 +16,15 @@ std::string MethodInfo::kinds() const {
   add(static_cast<bool>(create_segmenter), "segmenter");
   add(static_cast<bool>(edge_function), "edge-function");
   add(static_cast<bool>(segment), "segmentation");
+  add(static_cast<bool>(face_field), "face-field");
   return out;
 }
 
 void Registry::add(MethodInfo info) {
   if (info.name.empty()) throw InvalidArgumentError("a method needs a name");
   if (find(info.name)) throw InvalidArgumentError("method '" + info.name + "' is registered twice");
-  if (!info.create_segmenter && !info.edge_function && !info.segment) {
-    throw InvalidArgumentError("method '" + info.name + "' provides neither a segmenter, an edge function nor a segmentation");
+  if (!info.create_segmenter && !info.edge_function && !info.segment && !info.face_field) {
+    throw InvalidArgumentError("method '" + info.name + "' provides no segmenter, edge function, segmentation or field");
   }
   methods_.push_back(std::move(info));
 }

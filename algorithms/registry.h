@@ -7,7 +7,8 @@
 //    function, drives hierarchical segmentation;
 //  - an edge function (edge_function): a deterministic value in [0,1] per arc,
 //    e.g. the baselines of paper Figs. 8 and 12;
-//  - a direct segmentation (segment): a K-way segmentation without sampling.
+//  - a direct segmentation (segment): a K-way segmentation without sampling;
+//  - a per-face field (face_field), e.g. the Shape Diameter Function.
 // A method may provide several of these.
 #pragma once
 
@@ -34,8 +35,10 @@ struct MethodInfo {
   std::function<std::vector<double>(const MeshContext&, const OptionValues&)> edge_function;
   // Per-node labels of `ctx.graph` with (about) k segments; k <= 0 lets the method choose.
   std::function<std::vector<int>(const MeshContext&, int k, const OptionValues&)> segment;
+  // One value per node of `ctx.graph`.
+  std::function<std::vector<double>(const MeshContext&, const OptionValues&)> face_field;
 
-  std::string kinds() const;  // e.g. "segmenter", "edge-function,segmentation"
+  std::string kinds() const;  // e.g. "segmenter", "edge-function,segmentation", "face-field"
 };
 
 class Registry {

@@ -44,13 +44,43 @@ double segment_cost(const DualGraph& g, const std::vector<int>& nodes, const std
   return cut > 0 ? cut / std::max(area, 1e-300) : 0.0;
 }
 
+// A cut with more than two regions (K-means, Typical Cuts samples) becomes a
+// two-way split: the region whose own boundary is most consistent against the
+// rest, so that every split adds exactly one segment and K is met exactly.
+// (The rest may be disconnected; callers restore connectivity at the end.)
+void binarize(const DualGraph& g, const std::vector<double>& pf, std::vector<int>& region, int& children) {
+  std::vector<double> num(children, 0.0), den(children, 0.0);
+  for (int a = 0; a < g.num_arcs(); ++a) {
+    const int r0 = region[g.arc_nodes[a][0]], r1 = region[g.arc_nodes[a][1]];
+    if (r0 == r1) continue;
+    for (int r : {r0, r1}) {
+      num[r] += g.edge_length[a] * pf[a];
+      den[r] += g.edge_length[a];
+    }
+  }
+  int best = 0;
+  double best_value = -1;
+  for (int r = 0; r < children; ++r) {
+    const double c = den[r] > 0 ? num[r] / den[r] : 0.0;
+    if (c > best_value) {
+      best_value = c;
+      best = r;
+    }
+  }
+  for (int& r : region) r = r == best ? 1 : 0;
+  children = 2;
+}
+
 }  // namespace
 
 int choose_num_segments(const std::vector<SplitRecord>& splits, int components, const AutoStopRule& rule) {
   int accepted = 0;
-  const double first = splits.empty() ? 0.0 : splits.front().consistency;
+  if (splits.empty()) return components;
+  const double budget = rule.cost_growth * std::max(splits.front().delta_cost, 1e-12);
+  double growth = 0;
   for (const auto& s : splits) {
-    if (s.consistency < rule.relative_consistency * first || s.consistency < rule.min_consistency) break;
+    growth += s.delta_cost;
+    if (growth > budget) break;
     accepted += s.children - 1;
   }
   return components + accepted;
@@ -104,6 +134,7 @@ HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& gr
     p->nodes = nodes;
     p->region = regions_of_cut(sub.graph, best[0].arcs, &p->children);
     if (p->children < 2) return;
+    if (p->children > 2) binarize(sub.graph, pf.value, p->region, p->children);
     p->consistency = best[0].consistency;
     p->multiplicity = static_cast<double>(best[0].multiplicity) / std::max(pf.samples_completed, 1);
     // ΔJ = Σ J(child) - J(segment), with children's cuts measured in the whole graph.

@@ -10,7 +10,7 @@
 // children get proposals of their own, and so on until K segments exist.
 //
 // Automatic K (`num_segments = 0`): the splits are run up to max_segments and
-// K is chosen from the sequence of split consistencies (see AutoStopRule).
+// K is chosen from the cut-cost curve (see AutoStopRule).
 #pragma once
 
 #include "algorithms/dual_graph.h"
@@ -21,13 +21,14 @@
 
 namespace randcuts {
 
-// Automatic stopping: accept split i (1-based) while its cut consistency is
-// at least `relative_consistency` times the consistency of the first split
-// and at least `min_consistency` in absolute terms; K = accepted splits + the
-// number of components. Calibrated on the PSB development half (README).
+// Automatic stopping on the cut-cost curve: accept splits while the total
+// increase of the area-normalized cut, ΔJ_1 + ... + ΔJ_i, stays within
+// `cost_growth` times the increase of the first split; K = components +
+// new segments of the accepted splits. Calibrated on the PSB development half
+// (README, "Automatic number of segments"): split consistency alone does not
+// decay monotonically and predicts the human counts worse than a constant K.
 struct AutoStopRule {
-  double relative_consistency = 0.5;
-  double min_consistency = 0.0;
+  double cost_growth = 24.0;
 };
 
 struct HierarchicalSegmentationOptions {

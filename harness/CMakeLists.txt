@@ -3,6 +3,7 @@ add_library(randcuts_harness STATIC
   cli_common.cpp
   cmd_compare.cpp
   cmd_eval.cpp
+  cmd_field.cpp
   cmd_graph.cpp
   cmd_info.cpp
   cmd_list.cpp
@@ -27,6 +28,7 @@ target_link_libraries(randcuts PRIVATE randcuts_harness)
 if(RANDCUTS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(randcuts_benchmarks
+    benchmarks/bench_baselines.cpp
     benchmarks/bench_dual_graph.cpp
     benchmarks/bench_segmenters.cpp
   )

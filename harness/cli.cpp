@@ -36,6 +36,7 @@ int run_cli(int argc, char** argv) {
   add_segment_command(app);
   add_run_command(app);
   add_compare_command(app);
+  add_field_command(app);
   add_eval_command(app);
   install_interrupt_handler();
   command_exit_code() = 0;

@@ -27,6 +27,7 @@ void add_partition_commands(CLI::App& app);  // partition, cuts
 void add_segment_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_field_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 
 }  // namespace randcuts

@@ -62,7 +62,7 @@ struct SegmentationArgs {
   std::string k = "auto";
   int max_segments = SegmentPipelineOptions{}.max_segments;
   int max_faces = SegmentPipelineOptions{}.max_faces;
-  double auto_relative = AutoStopRule{}.relative_consistency;
+  double auto_growth = AutoStopRule{}.cost_growth;
   SegmentPipelineOptions options(const PartitionOptions& sampling, const DualGraphOptions& graph) const;
 };
 void add_segmentation_options(CLI::App& cmd, SegmentationArgs& args);

@@ -122,7 +122,7 @@ void add_eval_command(CLI::App& app) {
                    {"counts", a->counts},
                    {"max_segments", seg_options.max_segments},
                    {"max_faces", seg_options.max_faces},
-                   {"auto_relative", seg_options.auto_rule.relative_consistency},
+                   {"auto_growth", seg_options.auto_rule.cost_growth},
                    {"revision", git_revision()}};
     const std::string config_hash = sha256_hex(config.dump()).substr(0, 16);
     const fs::path out(a->out);

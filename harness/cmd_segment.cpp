@@ -30,8 +30,8 @@ void add_segmentation_options(CLI::App& cmd, SegmentationArgs& a) {
   cmd.add_option("--max-faces", a.max_faces,
                  "segment a quadric-decimated copy with this many faces and map labels back (0 = never)")
       ->capture_default_str();
-  cmd.add_option("--auto-relative", a.auto_relative,
-                 "-k auto: keep splits whose consistency is >= this fraction of the first split's")
+  cmd.add_option("--auto-growth", a.auto_growth,
+                 "-k auto: stop once the cut cost grew by this many times the first split's increase")
       ->capture_default_str();
 }
 
@@ -42,7 +42,8 @@ SegmentPipelineOptions SegmentationArgs::options(const PartitionOptions& samplin
   if (max_faces < 0) throw InvalidArgumentError("--max-faces must be >= 0");
   o.max_faces = max_faces;
   o.sampling = sampling;
-  o.auto_rule.relative_consistency = auto_relative;
+  if (!(auto_growth > 0)) throw InvalidArgumentError("--auto-growth must be positive");
+  o.auto_rule.cost_growth = auto_growth;
   o.graph = graph;
   return o;
 }

@@ -84,8 +84,7 @@ Json segment_pipeline_json(const SegmentPipelineOptions& o, const SegmentPipelin
   }
   return {{"requested_segments", o.num_segments == 0 ? Json("auto") : Json(o.num_segments)},
           {"max_segments", o.max_segments},
-          {"auto_rule", {{"relative_consistency", o.auto_rule.relative_consistency},
-                         {"min_consistency", o.auto_rule.min_consistency}}},
+          {"auto_rule", {{"cost_growth", o.auto_rule.cost_growth}}},
           {"segments", r.num_segments},
           {"max_faces", o.max_faces},
           {"decimated", r.decimated},

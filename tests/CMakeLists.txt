@@ -18,6 +18,7 @@ set(RANDCUTS_TESTS
   test_cli
   test_metrics
   test_eval
+  test_baselines
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)

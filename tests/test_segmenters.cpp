@@ -275,18 +275,19 @@ TEST(PartitionSegmentation, IsReproducibleAcrossThreadCounts) {
   EXPECT_EQ(a.labels, b.labels);
 }
 
-TEST(PartitionSegmentation, AutomaticKFollowsTheConsistencyRule) {
+TEST(PartitionSegmentation, AutomaticKFollowsTheCostCurve) {
   std::vector<SplitRecord> splits(4);
-  const double c[4] = {0.6, 0.5, 0.31, 0.2};
+  const double delta[4] = {1.0, 2.0, 3.0, 10.0};
   for (int i = 0; i < 4; ++i) {
-    splits[i].consistency = c[i];
+    splits[i].delta_cost = delta[i];
     splits[i].children = 2;
   }
   AutoStopRule rule;
-  rule.relative_consistency = 0.5;
-  EXPECT_EQ(choose_num_segments(splits, 1, rule), 4);  // 0.6, 0.5, 0.31 >= 0.3
-  rule.relative_consistency = 0.9;
+  rule.cost_growth = 6;  // 1 + 2 + 3 = 6 fits, + 10 does not
+  EXPECT_EQ(choose_num_segments(splits, 1, rule), 4);
+  rule.cost_growth = 2;
   EXPECT_EQ(choose_num_segments(splits, 1, rule), 2);
+  EXPECT_EQ(choose_num_segments({}, 3, rule), 3);
   const DualGraph g = build_dual_graph(make_voxel_creature(2).mesh);
   HierarchicalSegmentationOptions o;
   o.num_segments = 0;
@@ -296,6 +297,7 @@ TEST(PartitionSegmentation, AutomaticKFollowsTheConsistencyRule) {
   EXPECT_TRUE(r.automatic);
   EXPECT_EQ(r.num_segments, distinct(r.labels));
   EXPECT_EQ(r.num_segments, choose_num_segments(r.splits, 1, o.auto_rule));
+  EXPECT_GE(r.num_segments, 2);
   EXPECT_TRUE(every_label_connected(g, r.labels));
 }
 

@@ -1,0 +1,135 @@
+#include "baselines/shape_diameter.h"
+
+#include "algorithms/errors.h"
+#include "algorithms/registry.h"
+#include "algorithms/segmenter.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/mesh_segmentation.h>
+
+#include <deque>
+
+namespace randcuts {
+
+std::vector<OptionSpec> ShapeDiameterOptions::specs() {
+  const ShapeDiameterOptions d;
+  return {{"clusters", std::to_string(d.clusters), "SDF levels (CGAL default 5); 0 = the requested number of segments"},
+          {"lambda", format_double(d.smoothing_lambda), "smoothing of the graph-cut step (CGAL default)"},
+          {"cone_angle", format_double(d.cone_angle), "opening angle of the ray cone, radians (CGAL default)"},
+          {"rays", std::to_string(d.rays), "rays per face (CGAL default)"}};
+}
+
+ShapeDiameterOptions ShapeDiameterOptions::from(const OptionValues& v) {
+  ShapeDiameterOptions o;
+  o.clusters = static_cast<int>(v.get_int("clusters", 0, 1000));
+  o.smoothing_lambda = v.get_double("lambda", 0.0, 1.0);
+  o.cone_angle = v.get_double("cone_angle", 0.01, 3.14159);
+  o.rays = static_cast<int>(v.get_int("rays", 1, 10000));
+  return o;
+}
+
+namespace {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using FaceIndex = SurfaceMesh::Face_index;
+
+// One CGAL face per dual-graph node; face_of_node[u] is null where CGAL
+// rejected the face (non-manifold input).
+struct CgalMesh {
+  SurfaceMesh mesh;
+  std::vector<FaceIndex> face_of_node;
+};
+
+CgalMesh to_cgal(const TriangleMesh& mesh, const DualGraph& graph) {
+  CgalMesh out;
+  std::vector<SurfaceMesh::Vertex_index> vertex(mesh.num_vertices());
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const Vec3& p = mesh.vertices[v];
+    vertex[v] = out.mesh.add_vertex(Kernel::Point_3(p.x(), p.y(), p.z()));
+  }
+  out.face_of_node.resize(graph.num_nodes(), SurfaceMesh::null_face());
+  for (int u = 0; u < graph.num_nodes(); ++u) {
+    const Triangle& t = mesh.faces[graph.node_face[u]];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    out.face_of_node[u] = out.mesh.add_face(vertex[t[0]], vertex[t[1]], vertex[t[2]]);
+  }
+  return out;
+}
+
+// Nodes CGAL could not take get the value of the nearest node that has one.
+template <typename T>
+void fill_missing(const DualGraph& graph, std::vector<T>& values, std::vector<char>& known, T fallback) {
+  std::deque<int> queue;
+  for (int u = 0; u < graph.num_nodes(); ++u) if (known[u]) queue.push_back(u);
+  while (!queue.empty()) {
+    const int u = queue.front();
+    queue.pop_front();
+    for (int v : graph.neighbors_of(u)) {
+      if (!known[v]) {
+        known[v] = 1;
+        values[v] = values[u];
+        queue.push_back(v);
+      }
+    }
+  }
+  for (int u = 0; u < graph.num_nodes(); ++u) if (!known[u]) values[u] = fallback;
+}
+}  // namespace
+
+std::vector<double> shape_diameter_values(const TriangleMesh& mesh, const DualGraph& graph,
+                                          const ShapeDiameterOptions& options) {
+  CgalMesh cm = to_cgal(mesh, graph);
+  auto sdf = cm.mesh.add_property_map<FaceIndex, double>("f:sdf", 0.0).first;
+  CGAL::sdf_values(cm.mesh, sdf, options.cone_angle, static_cast<std::size_t>(options.rays), true);
+  std::vector<double> out(graph.num_nodes(), 0.0);
+  std::vector<char> known(graph.num_nodes(), 0);
+  for (int u = 0; u < graph.num_nodes(); ++u) {
+    if (cm.face_of_node[u] != SurfaceMesh::null_face()) {
+      out[u] = sdf[cm.face_of_node[u]];
+      known[u] = 1;
+    }
+  }
+  fill_missing(graph, out, known, 0.0);
+  return out;
+}
+
+std::vector<int> shape_diameter_segmentation(const TriangleMesh& mesh, const DualGraph& graph, int clusters,
+                                             const ShapeDiameterOptions& options) {
+  if (clusters < 1) throw InvalidArgumentError("sdf: the number of clusters must be at least 1");
+  CgalMesh cm = to_cgal(mesh, graph);
+  auto sdf = cm.mesh.add_property_map<FaceIndex, double>("f:sdf", 0.0).first;
+  auto segment = cm.mesh.add_property_map<FaceIndex, std::size_t>("f:segment", 0).first;
+  CGAL::sdf_values(cm.mesh, sdf, options.cone_angle, static_cast<std::size_t>(options.rays), true);
+  CGAL::segmentation_from_sdf_values(cm.mesh, sdf, segment, static_cast<std::size_t>(clusters),
+                                     options.smoothing_lambda);
+  std::vector<int> labels(graph.num_nodes(), 0);
+  std::vector<char> known(graph.num_nodes(), 0);
+  for (int u = 0; u < graph.num_nodes(); ++u) {
+    if (cm.face_of_node[u] != SurfaceMesh::null_face()) {
+      labels[u] = static_cast<int>(segment[cm.face_of_node[u]]);
+      known[u] = 1;
+    }
+  }
+  fill_missing(graph, labels, known, 0);
+  compact_labels(labels);
+  return labels;
+}
+
+MethodInfo sdf_method() {
+  MethodInfo m;
+  m.name = "sdf";
+  m.description = "baseline: CGAL Shape Diameter Function segmentation (Shapira et al. 2008), default parameters";
+  m.options = ShapeDiameterOptions::specs();
+  m.segment = [](const MeshContext& ctx, int k, const OptionValues& v) {
+    const ShapeDiameterOptions o = ShapeDiameterOptions::from(v);
+    const int clusters = o.clusters > 0 ? o.clusters : (k > 0 ? k : ShapeDiameterOptions{}.clusters);
+    return shape_diameter_segmentation(ctx.mesh, ctx.graph, clusters, o);
+  };
+  m.face_field = [](const MeshContext& ctx, const OptionValues& v) {
+    return shape_diameter_values(ctx.mesh, ctx.graph, ShapeDiameterOptions::from(v));
+  };
+  return m;
+}
+
+}  // namespace randcuts
