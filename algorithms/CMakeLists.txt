@@ -7,6 +7,7 @@ add_library(randcuts_algorithms STATIC
   mesh.cpp
   mesh_io.cpp
   mincut_segmenter.cpp
+  mixture_segmenter.cpp
   options.cpp
   parallel.cpp
   partition_function.cpp

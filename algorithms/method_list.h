@@ -8,6 +8,7 @@
 RANDCUTS_METHOD(mincut_method)
 RANDCUTS_METHOD(kmeans_method)
 RANDCUTS_METHOD(hierarchical_method)
+RANDCUTS_METHOD(mixture_method)
 // Baselines (baselines/): the paper's comparisons.
 RANDCUTS_METHOD(typical_cuts_method)
 RANDCUTS_METHOD(spectral_method)

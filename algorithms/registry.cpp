@@ -1,6 +1,9 @@
 #include "algorithms/registry.h"
 
 #include "algorithms/errors.h"
+#include "algorithms/mixture_segmenter.h"
+
+#include <sstream>
 
 namespace randcuts {
 
@@ -54,6 +57,42 @@ std::unique_ptr<Segmenter> Registry::create_segmenter(const std::string& name, c
     throw InvalidArgumentError("method '" + name + "' is not a randomized segmenter (it provides: " + m.kinds() + ")");
   }
   return m.create_segmenter(values);
+}
+
+// The mixture needs the registry to build its members, so it is defined here.
+MethodInfo mixture_method() {
+  MethodInfo m;
+  m.name = "mixture";
+  m.description = "a random member segmenter per sample (randomized algorithm selection, sections 5 and 8)";
+  m.options = {{"methods", "mincut,kmeans,hierarchical", "member segmenters (their default options)"},
+               {"weights", "1,1,1", "relative probability of each member"}};
+  m.create_segmenter = [](const OptionValues& v) -> std::unique_ptr<Segmenter> {
+    auto split = [](const std::string& s) {
+      std::vector<std::string> out;
+      std::stringstream ss(s);
+      for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+      return out;
+    };
+    const std::vector<std::string> names = split(v.get_string("methods"));
+    const std::vector<std::string> weights = split(v.get_string("weights"));
+    if (names.size() != weights.size() || names.empty()) {
+      throw InvalidArgumentError("mixture: give one weight per method");
+    }
+    auto mix = std::make_unique<MixtureSegmenter>();
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == "mixture") throw InvalidArgumentError("mixture: a mixture cannot contain itself");
+      const Registry& r = builtin_registry();
+      double w = 0;
+      try {
+        w = std::stod(weights[i]);
+      } catch (const std::exception&) {
+        throw InvalidArgumentError("mixture: weight '" + weights[i] + "' is not a number");
+      }
+      mix->add(w, r.create_segmenter(names[i], r.resolve(names[i], {})));
+    }
+    return mix;
+  };
+  return m;
 }
 
 const Registry& builtin_registry() {

@@ -3,6 +3,7 @@ add_library(randcuts_harness STATIC
   cli_common.cpp
   cmd_compare.cpp
   cmd_eval.cpp
+  cmd_experiment.cpp
   cmd_field.cpp
   cmd_graph.cpp
   cmd_info.cpp
@@ -13,6 +14,15 @@ add_library(randcuts_harness STATIC
   metrics.cpp
   outputs.cpp
   evaluation.cpp
+  experiment_common.cpp
+  experiment_convergence.cpp
+  experiment_intra_class.cpp
+  experiment_noise.cpp
+  experiment_pose.cpp
+  experiment_randomization.cpp
+  experiment_tessellation.cpp
+  experiment_timing.cpp
+  experiments.cpp
   provenance.cpp
   reports_bridge.cpp
   segment_pipeline.cpp

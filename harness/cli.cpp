@@ -38,6 +38,7 @@ int run_cli(int argc, char** argv) {
   add_compare_command(app);
   add_field_command(app);
   add_eval_command(app);
+  add_experiment_command(app);
   install_interrupt_handler();
   command_exit_code() = 0;
   try {

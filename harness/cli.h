@@ -29,5 +29,6 @@ void add_run_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_field_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
 
 }  // namespace randcuts

@@ -19,6 +19,7 @@ set(RANDCUTS_TESTS
   test_metrics
   test_eval
   test_baselines
+  test_experiments
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)
