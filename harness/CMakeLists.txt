@@ -11,6 +11,7 @@ add_library(randcuts_harness STATIC
   cmd_partition.cpp
   cmd_run.cpp
   cmd_segment.cpp
+  cmd_transform.cpp
   metrics.cpp
   outputs.cpp
   evaluation.cpp

@@ -37,6 +37,7 @@ int run_cli(int argc, char** argv) {
   add_run_command(app);
   add_compare_command(app);
   add_field_command(app);
+  add_transform_command(app);
   add_eval_command(app);
   add_experiment_command(app);
   install_interrupt_handler();

@@ -10,6 +10,7 @@
 #include "harness/evaluation.h"
 #include "harness/reports_bridge.h"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -206,15 +207,33 @@ void add_eval_command(CLI::App& app) {
         &interrupt_flag());
     interrupted = interrupted || interrupt_flag().load();
 
-    // Gather every finished row of the selected models, in a stable order.
+    // Gather every finished row of the selected models: this method, then the
+    // other methods evaluated into the same folder, then the reference rows.
     std::vector<ModelResult> results;
     std::vector<std::string> rows;
     if (!a->references_only) rows.push_back(label);
-    for (ReferenceRow r : references) rows.push_back(to_string(r));
+    std::vector<std::string> others;
+    if (fs::is_directory(out / "results")) {
+      for (const auto& d : fs::directory_iterator(out / "results")) {
+        const std::string name = d.path().filename().string();
+        if (name != label && name != "Human" && name != "None" && name != "Every") others.push_back(name);
+      }
+    }
+    std::sort(others.begin(), others.end());
+    rows.insert(rows.end(), others.begin(), others.end());
+    for (ReferenceRow r : {ReferenceRow::Human, ReferenceRow::None, ReferenceRow::Every}) {
+      if (fs::is_directory(out / "results" / to_string(r))) rows.push_back(to_string(r));
+    }
     for (const auto& row : rows) {
-      const std::string want = row == label && !a->references_only ? config_hash : "reference";
+      const bool reference = row == "Human" || row == "None" || row == "Every";
       for (const PsbModel* m : models) {
-        if (cached(row, m->id, want)) results.push_back(model_result_from_json(Json::parse(read_file(result_path(row, m->id).string()))));
+        const fs::path p = result_path(row, m->id);
+        if (!fs::exists(p)) continue;
+        const Json j = Json::parse(read_file(p.string()));
+        // This method's rows must match this run's configuration; other rows are reported as they were computed.
+        if (row == label && !a->references_only && j.value("config", "") != config_hash) continue;
+        if (reference && j.value("config", "") != "reference") continue;
+        results.push_back(model_result_from_json(j));
       }
     }
     const std::vector<SummaryRow> summary = summarize(results);

@@ -5,7 +5,10 @@
 #include "harness/cli_state.h"
 #include "harness/outputs.h"
 
+#include "datasets/psb.h"
+
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 
 namespace randcuts {
@@ -20,6 +23,8 @@ struct PartitionArgs {
   std::string csv, json, ply, convergence;
   int top = 10;
   std::string cuts_json_path;
+  int save_samples = 0;
+  std::string samples_dir;
 };
 
 void add_common(CLI::App& cmd, PartitionArgs& a) {
@@ -30,6 +35,8 @@ void add_common(CLI::App& cmd, PartitionArgs& a) {
   cmd.add_option("--ply", a.ply, "write a PLY with per-vertex colours from the partition function (MeshLab)");
   cmd.add_option("--convergence", a.convergence,
                  "write iteration,max_change,rms_change of the running estimate against the final one");
+  cmd.add_option("--save-samples", a.save_samples, "write the first N sampled segmentations as .seg files");
+  cmd.add_option("--samples-dir", a.samples_dir, "folder for --save-samples (sample_0000.seg, ...)");
 }
 
 void run(const PartitionArgs& a, bool with_cuts) {
@@ -52,6 +59,18 @@ void run(const PartitionArgs& a, bool with_cuts) {
     const VertexColors colors = partition_vertex_colors(m.mesh, m.graph, result.value);
     write_ply(a.ply, m.mesh, &colors);
     outputs.emplace_back("coloured mesh", a.ply);
+  }
+  if (a.save_samples > 0) {
+    if (a.samples_dir.empty()) throw InvalidArgumentError("--save-samples needs --samples-dir");
+    const int n = std::min<int>(a.save_samples, static_cast<int>(result.samples.size()));
+    for (int i = 0; i < n; ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/sample_%04d.seg", i);
+      const std::vector<int> regions = regions_of_cut(m.graph, result.samples[i].cut_arcs, nullptr);
+      ensure_parent_directory(a.samples_dir + name);
+      write_seg(a.samples_dir + name, labels_per_face(m.graph, regions));
+    }
+    if (n > 0) outputs.emplace_back(std::to_string(n) + " sampled segmentations", a.samples_dir);
   }
   if (!a.convergence.empty() && !result.convergence.empty()) {
     write_convergence_csv(a.convergence, result.convergence);

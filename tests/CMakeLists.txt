@@ -27,3 +27,18 @@ foreach(t ${RANDCUTS_TESTS})
   add_dependencies(${t} randcuts)
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RANDCUTS_CLI=$<TARGET_FILE:randcuts>")
 endforeach()
+
+# Report scripts on a tiny synthetic result set (Debian's Python with numpy/matplotlib).
+find_program(RANDCUTS_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT RANDCUTS_SYSTEM_PYTHON)
+  find_program(RANDCUTS_SYSTEM_PYTHON NAMES python3 REQUIRED)
+endif()
+add_test(NAME reports.scripts
+  COMMAND ${RANDCUTS_SYSTEM_PYTHON} -m unittest tests/python/test_reports.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Every experiment at its default size (the data-dependent parts skip without the data).
+add_test(NAME experiments.default_size
+  COMMAND ${CMAKE_COMMAND} -E env RANDCUTS_CLI=$<TARGET_FILE:randcuts>
+          ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_default_experiments.py
+          ${CMAKE_BINARY_DIR}/ci-experiments)
+set_tests_properties(experiments.default_size PROPERTIES TIMEOUT 1500)

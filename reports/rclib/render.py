@@ -182,13 +182,30 @@ def render(verts, faces, width=800, height=600, view=None, face_colors=None, edg
     covered = fbuf >= 0
     image[covered] = colors[fbuf[covered]]
     if edges is not None and len(edges):
+        edges = np.asarray(edges)
+        strength = np.clip(np.asarray(edge_strength, dtype=float), 0, 1)
+        # Only edges next to a face turned towards the viewer: edges on the far
+        # side of thin parts would otherwise show through within the depth tolerance.
+        front = front_edge_mask(faces, normals[:, 2] > 0, edges)
+        edges, strength = edges[front], strength[front]
         tri = verts[faces]
         mean_edge = np.mean(np.linalg.norm(tri[:, 1] - tri[:, 0], axis=1)) / span
-        draw_edges(image, zbuf, screen, np.asarray(edges), np.clip(np.asarray(edge_strength, dtype=float), 0, 1),
-                   depth_tolerance=1.5 * mean_edge + 1.0, thickness=max(1, line_width * supersample))
+        draw_edges(image, zbuf, screen, edges, strength, depth_tolerance=1.5 * mean_edge + 1.0,
+                   thickness=max(1, line_width * supersample))
     if supersample > 1:
         image = image.reshape(height, supersample, width, supersample, 3).mean(axis=(1, 3))
     return image
+
+
+def front_edge_mask(faces, front_face, edges):
+    """True for each edge (vertex pair) that borders at least one front-facing face."""
+    sides = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    owner_front = np.tile(front_face, 3)
+    base = int(max(sides.max(), edges.max())) + 1
+    side_key = sides[:, 0].astype(np.int64) * base + sides[:, 1]
+    front_keys = np.unique(side_key[owner_front])
+    e = np.sort(edges, axis=1)
+    return np.isin(e[:, 0].astype(np.int64) * base + e[:, 1], front_keys)
 
 
 def partition_strength(values, gamma=0.6):

@@ -25,3 +25,30 @@ def latex_table(header, rows, caption=""):
         out.append(r"\caption{" + latex_escape(caption) + "}")
     out.append(r"\end{table}")
     return "\n".join(out) + "\n"
+
+
+def provenance_line(meta_path):
+    """'Data set ..., seed ..., revision ...' from a run's JSON metadata."""
+    import json
+    import os
+    if not meta_path or not os.path.exists(meta_path):
+        return ""
+    with open(meta_path) as f:
+        j = json.load(f)
+    rev = j.get("git_revision", "?")
+    opts = j.get("options") or {}
+    seed = opts.get("seed", (j.get("config") or {}).get("seed"))
+    inputs = j.get("inputs") or {}
+    data = (j.get("dataset") or {}).get("root") or inputs.get("dataset") or ""
+    meshes = [os.path.basename(m.get("path", "")) for m in inputs.get("meshes", [])]
+    parts = []
+    if data:
+        parts.append(f"data set {os.path.basename(str(data).rstrip('/'))}")
+    if meshes:
+        parts.append("meshes " + ", ".join(meshes[:8]) + (" ..." if len(meshes) > 8 else ""))
+    if seed is not None:
+        parts.append(f"seed {seed}")
+    if opts.get("full") is not None:
+        parts.append("full size" if opts.get("full") else "default size")
+    parts.append(f"revision {rev}")
+    return "*" + "; ".join(parts) + "*"

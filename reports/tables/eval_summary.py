@@ -13,7 +13,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from rclib.tables import markdown_table, latex_table  # noqa: E402
+from rclib.tables import markdown_table, latex_table, provenance_line  # noqa: E402
 
 METRICS = [("cut_discrepancy", "CD"), ("hamming", "HD"), ("hamming_rm", "Rm"), ("hamming_rf", "Rf"),
            ("rand_index", "RI"), ("gce", "GCE"), ("lce", "LCE"), ("gce_area", "GCEa"), ("lce_area", "LCEa")]
@@ -34,7 +34,9 @@ def main(argv=None):
     p.add_argument("summary")
     p.add_argument("-o", "--output", required=True)
     p.add_argument("--latex")
+    p.add_argument("--meta", help="eval.json (default: beside summary.csv)")
     args = p.parse_args(argv)
+    meta = args.meta or os.path.join(os.path.dirname(os.path.abspath(args.summary)), "eval.json")
     with open(args.summary) as f:
         rows = list(csv.DictReader(f))
     overall = {r["method"]: r for r in rows if r["category"] == "all"}
@@ -50,7 +52,8 @@ def main(argv=None):
     cat_header = ["Category"] + methods
     cat_body = [[c] + [fmt(per_cat[(m, c)]["rand_index"]) if (m, c) in per_cat else "" for m in methods]
                 for c in categories]
-    text = ["# Benchmark summary", "",
+    prov = provenance_line(meta)
+    text = ["# Benchmark summary", "", prov, "",
             "All metrics: lower is better. CD = Cut Discrepancy, HD = Hamming distance (Rm missing, Rf false alarm), "
             "RI = 1 - Rand Index, GCE/LCE = consistency errors (a = segEval's area variants).", "",
             markdown_table(header, body), "", "## Rand Index (1 - RI) per category", "",
@@ -59,7 +62,8 @@ def main(argv=None):
         f.write("\n".join(text))
     if args.latex:
         with open(args.latex, "w") as f:
-            f.write(latex_table(header, body, caption="Benchmark metrics (lower is better)"))
+            f.write(latex_table(header, body, caption="Benchmark metrics (lower is better). " + prov.strip("*")))
+            f.write(latex_table(cat_header, cat_body, caption="Rand Index per category"))
 
 
 if __name__ == "__main__":

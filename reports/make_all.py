@@ -1,0 +1,235 @@
+#!/usr/bin/env python3
+"""Regenerates every figure and table under reports/out/ (scripts/reports.sh
+runs this after the build).
+
+1. the section 6 experiments (default size, or --full),
+2. the benchmark evaluation of randomized cuts and the baselines (a subset
+   of two models per class, or all 190 with --full),
+3. the partition functions, samples and segmentations the figures show,
+4. every figure script (PNG + PDF) and table script (Markdown + LaTeX).
+
+Steps 1-3 are runs of the `randcuts` binary: all science happens there; the
+figure and table scripts only read the CSV/JSON/mesh files it wrote. Finished
+runs are kept and skipped when the command is repeated. Benchmark steps are
+skipped with a note when the data is not available.
+"""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+PY = sys.executable
+
+ELEPHANT = os.path.join(ROOT, "datasets", "meshes", "elephant.off")
+GALLERY = ["samples", "partition_gallery", "convergence", "noise", "tessellation", "pose", "alternatives",
+           "segmentations", "consistent_cuts"]
+
+
+class Runner:
+    def __init__(self, randcuts, log):
+        self.randcuts = randcuts
+        self.log = log
+        self.t0 = time.time()
+
+    def run(self, args, skip_if=None, tolerate=False):
+        if skip_if and all(os.path.exists(p) for p in ([skip_if] if isinstance(skip_if, str) else skip_if)):
+            return True
+        cmd = [str(a) for a in args]
+        print(f"[reports {time.time() - self.t0:6.0f} s] " + " ".join(os.path.relpath(c, ROOT) if c.startswith(ROOT) else c
+                                                                     for c in cmd), flush=True)
+        with open(self.log, "a") as log:
+            r = subprocess.run(cmd, stdout=log, stderr=log)
+        if r.returncode != 0:
+            msg = f"command failed ({r.returncode}), see {self.log}: {' '.join(cmd[:4])} ..."
+            if tolerate:
+                print("  note: " + msg, flush=True)
+                return False
+            raise SystemExit(msg)
+        return True
+
+    def rc(self, *args, **kw):
+        return self.run([self.randcuts, *args], **kw)
+
+    def script(self, name, *args, **kw):
+        return self.run([PY, os.path.join(HERE, name), *args], **kw)
+
+
+def psb_folder(data):
+    for p in (os.environ.get("RANDCUTS_PSB_DIR", ""), os.path.join(data or "", "MeshsegBenchmark-1.0")):
+        if p and os.path.isdir(os.path.join(p, "data", "off")):
+            return p
+    return ""
+
+
+def poses_folder(data):
+    for p in (os.environ.get("RANDCUTS_POSES_DIR", ""), os.path.join(data or "", "poses")):
+        if p and os.path.isdir(os.path.join(p, "horse")):
+            return p
+    return ""
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--full", action="store_true", help="paper-size experiments and the whole development half")
+    p.add_argument("--randcuts", default=os.path.join(ROOT, "build", "bin", "randcuts"))
+    p.add_argument("--data", default=os.environ.get("RANDCUTS_DATA_DIR", os.path.join(ROOT, "build", "data")))
+    p.add_argument("--out", default=os.path.join(HERE, "out"))
+    p.add_argument("--gallery", help="copy the main figures' PNGs into this folder (the README's gallery)")
+    a = p.parse_args(argv)
+    out = os.path.abspath(a.out)
+    data_dir = os.path.join(out, "data")
+    os.makedirs(data_dir, exist_ok=True)
+    run = Runner(a.randcuts, os.path.join(out, "make_all.log"))
+    psb, poses = psb_folder(a.data), poses_folder(a.data)
+    env_note = f"benchmark: {psb or 'not found'}; poses: {poses or 'not found'}"
+    print("reports: " + env_note, flush=True)
+    if psb:
+        os.environ["RANDCUTS_PSB_DIR"] = psb
+    if poses:
+        os.environ["RANDCUTS_POSES_DIR"] = poses
+    size = ["--full"] if a.full else []
+
+    # 1. Experiments.
+    exp = os.path.join(data_dir, "experiments")
+    for name in ("convergence", "timing", "noise", "tessellation", "pose", "intra-class", "randomization"):
+        run.rc("experiment", name, "--out", exp, *size, tolerate=True)
+
+    # 2. Benchmark evaluation.
+    ev = os.path.join(data_dir, "eval")
+    if psb:
+        models = [] if a.full else ["--models", ",".join(f"{c + 1},{c + 2}" for c in range(0, 400, 20) if c != 260)]
+        rows = [("mincut", []), ("sdf", ["-m", "sdf", "--max-faces", "0"]), ("spectral", ["-m", "spectral", "--max-faces", "0"]),
+                ("concavity", ["-m", "concavity", "--max-faces", "0"]), ("typical-cuts", ["-m", "typical-cuts"])]
+        if a.full:
+            rows += [("mincut-auto", ["--counts", "auto"]), ("sdf-k", ["-m", "sdf", "--set", "clusters=0", "--max-faces", "0"]),
+                     ("kmeans", ["-m", "kmeans"]), ("hierarchical", ["-m", "hierarchical"])]
+        for i, (label, extra) in enumerate(rows):
+            run.rc("eval", psb, "--out", ev, "--label", label, *extra, *models,
+                   *([] if i == 0 else ["--references", "off"]))
+        # The summary of the last run covers every method evaluated into the folder;
+        # end with the default method so its configuration leads the table.
+        run.rc("eval", psb, "--out", ev, "--label", "mincut", *models)
+
+    # 3. Figure data.
+    fig = os.path.join(data_dir, "figures")
+    os.makedirs(fig, exist_ok=True)
+    samples_groups = []
+    for method in ("mincut", "kmeans", "hierarchical"):
+        pf = os.path.join(fig, f"elephant_{method}.csv")
+        run.rc("partition", ELEPHANT, "-m", method, "-o", pf, "--save-samples", "4", "--samples-dir",
+               os.path.join(fig, f"elephant_{method}_samples"), "--json", os.path.join(fig, f"elephant_{method}.json"),
+               skip_if=pf)
+        samples_groups.append(["--group", method, pf] +
+                              [os.path.join(fig, f"elephant_{method}_samples", f"sample_{i:04d}.seg") for i in range(4)])
+    s_values = []
+    for s in ("0.01", "0.02", "0.05", "0.1"):
+        pf = os.path.join(fig, f"elephant_s{s}.csv")
+        run.rc("partition", ELEPHANT, "--set", f"s={s}", "-o", pf, skip_if=pf)
+        s_values += ["--pf", s, pf]
+    for method in ("concavity", "typical-cuts", "spectral"):
+        run.rc("partition", ELEPHANT, "-m", method, "-o", os.path.join(fig, f"elephant_{method}.csv"),
+               skip_if=os.path.join(fig, f"elephant_{method}.csv"))
+    cuts = os.path.join(fig, "elephant_cuts.json")
+    run.rc("cuts", ELEPHANT, "--top", "6", "--json", cuts, skip_if=cuts)
+    # Noise ladder (elephant at 4K faces, as the noise experiment).
+    noise_panels = []
+    for sigma in ("0", "0.05", "0.1", "0.2", "0.4"):
+        mesh = os.path.join(fig, f"elephant_noise{sigma}.off")
+        run.rc("transform", ELEPHANT, "--faces", "4000", "--noise", sigma, "-o", mesh, skip_if=mesh)
+        pf = mesh.replace(".off", ".csv")
+        run.rc("partition", mesh, "-o", pf, skip_if=pf)
+        noise_panels += ["--panel", f"sigma = {sigma}", mesh, pf]
+    # Tessellation ladder.
+    tess_source = os.path.join(psb, "data", "off", "383.off") if psb else ELEPHANT
+    tess_panels = []
+    for faces in (16000, 4000, 1000, 250):
+        mesh = os.path.join(fig, f"tess_{faces}.off")
+        run.rc("transform", tess_source, "--faces", str(faces), "-o", mesh, skip_if=mesh)
+        pf = mesh.replace(".off", ".csv")
+        run.rc("partition", mesh, "-o", pf, skip_if=pf)
+        tess_panels += ["--panel", f"{faces} faces", mesh, pf]
+    # Poses and class instances.
+    pose_args = []
+    if poses:
+        for name in sorted(os.listdir(os.path.join(poses, "horse")))[:4]:
+            mesh = os.path.join(poses, "horse", name)
+            pf = os.path.join(fig, f"pose_{os.path.splitext(name)[0]}.csv")
+            run.rc("partition", mesh, "-o", pf, skip_if=pf)
+            pose_args += ["--pose", mesh, pf]
+    gallery_panels = []
+    if psb:
+        for mid in (1, 2, 3, 4):
+            mesh = os.path.join(psb, "data", "off", f"{mid}.off")
+            pf = os.path.join(fig, f"psb_{mid}.csv")
+            run.rc("partition", mesh, "-o", pf, skip_if=pf)
+            pose_args += ["--instance", mesh, pf]
+        for mid, name in ((61, "airplane"), (81, "ant"), (121, "octopus"), (181, "hand"), (241, "bird"),
+                          (281, "armadillo"), (381, "fourleg"), (101, "chair")):
+            mesh = os.path.join(psb, "data", "off", f"{mid}.off")
+            pf = os.path.join(fig, f"psb_{mid}.csv")
+            run.rc("partition", mesh, "-o", pf, skip_if=pf)
+            gallery_panels += ["--panel", f"{name} ({mid})", mesh, pf]
+
+    # 4. Figures and tables.
+    meta = lambda *ps: ["--meta", *[x for x in ps if os.path.exists(x)]]  # noqa: E731
+    flat = [x for g in samples_groups for x in g]
+    run.script("fig_samples.py", ELEPHANT, *flat, "-o", os.path.join(out, "samples"),
+               *meta(os.path.join(fig, "elephant_mincut.json")))
+    run.script("fig_s_values.py", ELEPHANT, *s_values, "-o", os.path.join(out, "s_values"))
+    run.script("fig_concavity.py", ELEPHANT, os.path.join(fig, "elephant_concavity.csv"),
+               os.path.join(fig, "elephant_mincut.csv"), "-o", os.path.join(out, "concavity"))
+    run.script("fig_alternatives.py", "--panel", "randomized cuts (min-cut)", ELEPHANT, os.path.join(fig, "elephant_mincut.csv"),
+               "--panel", "Typical Cuts", ELEPHANT, os.path.join(fig, "elephant_typical-cuts.csv"),
+               "--panel", "spectral embedding", ELEPHANT, os.path.join(fig, "elephant_spectral.csv"),
+               "-o", os.path.join(out, "alternatives"))
+    run.script("fig_consistent_cuts.py", ELEPHANT, cuts, "-o", os.path.join(out, "consistent_cuts"))
+    if gallery_panels:
+        run.script("fig_alternatives.py", *gallery_panels, "--columns", "4", "-o", os.path.join(out, "partition_gallery"))
+    conv = os.path.join(exp, "convergence.csv")
+    if os.path.exists(conv):
+        run.script("fig_convergence.py", conv, "-o", os.path.join(out, "convergence"), *meta(conv.replace(".csv", ".json")))
+    if os.path.exists(os.path.join(exp, "noise.csv")):
+        run.script("fig_ladder.py", *noise_panels, "--csv", os.path.join(exp, "noise.csv"),
+                   "--xlabel", "noise sigma (x mean edge length)", "-o", os.path.join(out, "noise"),
+                   *meta(os.path.join(exp, "noise.json")))
+    if os.path.exists(os.path.join(exp, "tessellation.csv")):
+        run.script("fig_ladder.py", *tess_panels, "--csv", os.path.join(exp, "tessellation.csv"), "--xlabel", "faces",
+                   "--logx", "-o", os.path.join(out, "tessellation"), *meta(os.path.join(exp, "tessellation.json")))
+    if pose_args:
+        run.script("fig_pose.py", *pose_args, "--csv", os.path.join(exp, "pose.csv"), "-o", os.path.join(out, "pose"),
+                   *meta(os.path.join(exp, "pose.json")))
+    if psb and os.path.isdir(os.path.join(ev, "seg", "mincut")):
+        seg_rows = []
+        for mid in (1, 21, 61, 81, 121, 181, 201, 281, 381):
+            ours = os.path.join(ev, "seg", "mincut", f"{mid}.seg")
+            sdf = os.path.join(ev, "seg", "sdf", f"{mid}.seg")
+            human = os.path.join(psb, "data", "seg", "Benchmark", str(mid), f"{mid}_0.seg")
+            if os.path.exists(ours) and os.path.exists(sdf) and os.path.exists(human):
+                seg_rows += ["--row", os.path.join(psb, "data", "off", f"{mid}.off"), f"ours={ours}", f"CGAL SDF={sdf}",
+                             f"human={human}"]
+        if seg_rows:
+            run.script("fig_segmentations.py", *seg_rows, "-o", os.path.join(out, "segmentations"),
+                       *meta(os.path.join(ev, "eval.json")))
+        run.script(os.path.join("tables", "eval_summary.py"), os.path.join(ev, "summary.csv"), "-o",
+                   os.path.join(out, "benchmark.md"), "--latex", os.path.join(out, "benchmark.tex"))
+    if os.path.exists(os.path.join(exp, "timing.csv")):
+        run.script(os.path.join("tables", "timing.py"), os.path.join(exp, "timing.csv"), "-o", os.path.join(out, "timing.md"),
+                   "--latex", os.path.join(out, "timing.tex"), "--meta", os.path.join(exp, "timing.json"))
+    run.script(os.path.join("tables", "stability.py"), exp, "-o", os.path.join(out, "stability.md"),
+               "--latex", os.path.join(out, "stability.tex"))
+
+    if a.gallery:
+        os.makedirs(a.gallery, exist_ok=True)
+        for name in GALLERY:
+            src = os.path.join(out, name + ".png")
+            if os.path.exists(src):
+                shutil.copy(src, os.path.join(a.gallery, name + ".png"))
+    print(f"reports: done in {time.time() - run.t0:.0f} s -> {out}", flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,155 @@
+#!/usr/bin/env python3
+"""Stability tables from the experiment folder: convergence (iterations to
+5%), noise and tessellation ladders, pose, intra-class spread and the
+randomization settings. Reads the experiments' CSV and JSON files only.
+
+  stability.py EXPERIMENT_DIR -o stability.md [--latex stability.tex]
+"""
+import argparse
+import os
+import statistics
+import sys
+from collections import defaultdict
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from rclib import meshio  # noqa: E402
+from rclib.tables import latex_table, markdown_table, provenance_line  # noqa: E402
+
+
+def mean(v):
+    v = [x for x in v if x is not None]
+    return statistics.mean(v) if v else None
+
+
+def fmt(x, d=3):
+    return "" if x is None else f"{x:.{d}f}"
+
+
+def rows_of(d, name):
+    p = os.path.join(d, name + ".csv")
+    return meshio.read_csv_rows(p) if os.path.exists(p) else []
+
+
+def value(r):
+    return float(r["value"]) if r["value"] not in ("", None) else None
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("dir")
+    p.add_argument("-o", "--output", required=True)
+    p.add_argument("--latex")
+    a = p.parse_args(argv)
+    out, tex = ["# Stability experiments", ""], []
+
+    conv = rows_of(a.dir, "convergence")
+    if conv:
+        by = defaultdict(dict)
+        for r in conv:
+            if r["metric"] in ("iterations_to_5pct", "iterations_to_1pct", "seconds_per_sample"):
+                by[(r["mesh"], r["method"])][r["metric"]] = value(r)
+            if r["metric"] == "max_error" and r["x"]:
+                last = by[(r["mesh"], r["method"])]
+                if float(r["x"]) >= last.get("_x", -1):
+                    last["_x"], last["final_max"] = float(r["x"]), value(r)
+        header = ["Mesh", "Method", "Iterations to 5%", "Iterations to 1%", "Max error at last iteration", "ms / sample"]
+        body = [[m, me, fmt(v.get("iterations_to_5pct"), 0) or "not reached", fmt(v.get("iterations_to_1pct"), 0) or "not reached",
+                 fmt(v.get("final_max")), fmt((v.get("seconds_per_sample") or 0) * 1000, 2)] for (m, me), v in sorted(by.items())]
+        out += ["## Convergence (paper Fig. 6)", "", provenance_line(os.path.join(a.dir, "convergence.json")), "",
+                "Max error against a long reference run; iterations after which it stays below the threshold.", "",
+                markdown_table(header, body), ""]
+        tex.append(latex_table(header, body, caption="Convergence"))
+
+    for name, title, xname in (("noise", "Noise (paper Fig. 10)", "sigma"), ("tessellation", "Tessellation (paper Fig. 11)", "faces")):
+        rows = rows_of(a.dir, name)
+        if not rows:
+            continue
+        by = defaultdict(list)
+        xs = set()
+        for r in rows:
+            if r["x"] and r["metric"] in ("pf_correlation", "rand_index") and value(r) is not None:
+                by[(r["mesh"], r["method"], r["metric"])].append((float(r["x"]), value(r)))
+                xs.add(float(r["x"]))
+        xs = sorted(xs, reverse=(name == "tessellation"))
+        header = ["Mesh", "Method", "Measure"] + [f"{x:g}" for x in xs]
+        body = []
+        for (mesh, method, metric), pts in sorted(by.items()):
+            body.append([mesh, method, "PF correlation" if metric == "pf_correlation" else "1 - RI vs reference"] +
+                        [fmt(mean([v for x2, v in pts if x2 == x])) for x in xs])
+        out += [f"## {title}", "", provenance_line(os.path.join(a.dir, name + ".json")), "",
+                f"Columns: {xname}. Means over noise seeds." if name == "noise" else "Columns: face count.", "",
+                markdown_table(header, body), ""]
+        tex.append(latex_table(header, body, caption=title))
+
+    pose = rows_of(a.dir, "pose")
+    if pose:
+        by = defaultdict(list)
+        for r in pose:
+            if r["metric"] in ("pf_correlation", "top_cut_agreement", "ri_vs_humans") and value(r) is not None:
+                key = r["mesh"] if r["metric"] != "ri_vs_humans" else r["setting"]
+                by[(key, r["method"], r["metric"])].append(value(r))
+        header = ["Pose set / class", "Method", "Measure", "Mean", "Min", "Max", "N"]
+        body = [[k, m, me, fmt(mean(v)), fmt(min(v)), fmt(max(v)), str(len(v))] for (k, m, me), v in sorted(by.items())]
+        out += ["## Pose (paper Fig. 9)", "", provenance_line(os.path.join(a.dir, "pose.json")), "",
+                "Pose sets: pairwise partition-function correlation and top-5 cut agreement (Jaccard); "
+                "benchmark classes: 1 - Rand Index of each mesh against its humans.", "",
+                markdown_table(header, body), ""]
+        tex.append(latex_table(header, body, caption="Pose stability"))
+
+    intra = rows_of(a.dir, "intra-class")
+    if intra:
+        cls = defaultdict(dict)
+        summary = []
+        for r in intra:
+            if r["mesh"] == "class":
+                cls[(r["setting"], r["method"])][r["metric"]] = value(r)
+            if r["mesh"] == "summary" and r["metric"].endswith("_ratio"):
+                summary.append([r["method"], r["metric"].replace("_std_ratio", ""), fmt(value(r), 2)])
+        header = ["Class", "Method", "RI mean", "RI std", "Top-cut consistency mean", "Top-cut consistency std"]
+        body = [[c, m, fmt(v.get("ri_vs_humans_mean")), fmt(v.get("ri_vs_humans_std")),
+                 fmt(v.get("top_cut_consistency_mean")), fmt(v.get("top_cut_consistency_std"))]
+                for (c, m), v in sorted(cls.items())]
+        out += ["## Intra-class variation (paper section 6.3)", "", provenance_line(os.path.join(a.dir, "intra-class.json")), "",
+                "Spread within a class of each mesh's agreement with its humans (RI) and of its top-5 cut consistency. "
+                "The paper found bust, human, mech and table more varied than the other named classes; "
+                "a ratio varied/stable > 1 agrees.", "",
+                markdown_table(["Method", "Measure", "std ratio varied / stable"], summary), "",
+                markdown_table(header, body), ""]
+        tex.append(latex_table(header, body, caption="Intra-class variation"))
+
+    rnd = rows_of(a.dir, "randomization")
+    if rnd:
+        by = defaultdict(list)
+        for r in rnd:
+            if value(r) is None:
+                continue
+            if r["metric"] == "pf_correlation" and r["setting"].startswith("noise"):
+                by[(r["method"], f"noise {r['mesh']}")].append(value(r))
+            elif r["metric"] == "pf_correlation" and r["setting"] == "rerun":
+                by[(r["method"], f"rerun {r['mesh']}")].append(value(r))
+            elif r["metric"] == "pf_correlation":
+                by[(r["method"], "pose corr")].append(value(r))
+            elif r["metric"] == "top_cut_agreement":
+                by[(r["method"], "pose cuts")].append(value(r))
+            elif r["metric"] == "ri_vs_humans":
+                by[(r["method"], "benchmark RI")].append(value(r))
+        settings = sorted({k[0] for k in by})
+        cols = sorted({k[1] for k in by})
+        header = ["Setting"] + cols
+        body = [[s] + [fmt(mean(by.get((s, c), [None]))) for c in cols] for s in settings]
+        out += ["## Randomization strategies (paper sections 5, 8)", "", provenance_line(os.path.join(a.dir, "randomization.json")), "",
+                "Noise/rerun/pose: partition-function correlation (higher = more stable); pose cuts: top-5 cut agreement; "
+                "benchmark RI: 1 - Rand Index against humans (lower = better).", "",
+                markdown_table(header, body), ""]
+        tex.append(latex_table(header, body, caption="Randomization strategies"))
+
+    with open(a.output, "w") as f:
+        f.write("\n".join(out))
+    if a.latex:
+        with open(a.latex, "w") as f:
+            f.write("\n".join(tex))
+    print(f"table: {a.output}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,188 @@
+#!/usr/bin/env python3
+"""Every figure and table script of reports/ on a tiny synthetic result set:
+each must produce a non-empty, valid PNG/PDF or Markdown/LaTeX file.
+
+Run: /usr/bin/python3 -m unittest tests/python/test_reports.py (ctest does).
+"""
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+REPORTS = os.path.join(ROOT, "reports")
+PY = sys.executable
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+
+
+def grid_mesh(path, n=6):
+    """An n x n x 1 open box-like bumpy grid (OFF) and its interior edges."""
+    verts = [(x, y, 0.3 * ((x * y) % 3)) for y in range(n + 1) for x in range(n + 1)]
+    faces = []
+    vid = lambda x, y: y * (n + 1) + x  # noqa: E731
+    for y in range(n):
+        for x in range(n):
+            faces.append((vid(x, y), vid(x + 1, y), vid(x + 1, y + 1)))
+            faces.append((vid(x, y), vid(x + 1, y + 1), vid(x, y + 1)))
+    with open(path, "w") as f:
+        f.write(f"OFF\n{len(verts)} {len(faces)} 0\n")
+        f.writelines(f"{x} {y} {z}\n" for x, y, z in verts)
+        f.writelines(f"3 {a} {b} {c}\n" for a, b, c in faces)
+    edges = {}
+    for a, b, c in faces:
+        for u, v in ((a, b), (b, c), (c, a)):
+            k = (min(u, v), max(u, v))
+            edges[k] = edges.get(k, 0) + 1
+    return faces, sorted(k for k, c in edges.items() if c == 2)
+
+
+class ReportScripts(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        d = cls.d = cls.tmp.name
+        cls.mesh = os.path.join(d, "grid.off")
+        faces, edges = grid_mesh(cls.mesh)
+        cls.pf = os.path.join(d, "pf.csv")
+        write_csv(cls.pf, ["v0", "v1", "value"], [(a, b, ((a + b) % 7) / 7) for a, b in edges])
+        cls.seg = os.path.join(d, "a.seg")
+        with open(cls.seg, "w") as f:
+            f.writelines(f"{i % 3}\n" for i in range(len(faces)))
+        cls.cuts = os.path.join(d, "cuts.json")
+        with open(cls.cuts, "w") as f:
+            json.dump({"git_revision": "test", "sampling": {"seed": 1},
+                       "cuts": [{"rank": i + 1, "consistency": 0.5 - 0.1 * i, "multiplicity": 3,
+                                 "edges": [list(e) for e in edges[i * 5:i * 5 + 5]]} for i in range(3)]}, f)
+        h = ["experiment", "mesh", "method", "setting", "x", "seed", "metric", "value"]
+        rows = [("convergence", "m", "mincut", "", i, 1, metric, 1.0 / i) for i in range(1, 50)
+                for metric in ("max_error", "rms_error")]
+        rows += [("convergence", "m", "mincut", "", "", 1, "iterations_to_5pct", 20),
+                 ("convergence", "m", "mincut", "", "", 1, "iterations_to_1pct", ""),
+                 ("convergence", "m", "mincut", "", "", 1, "seconds_per_sample", 0.001)]
+        write_csv(os.path.join(d, "convergence.csv"), h, rows)
+        write_csv(os.path.join(d, "noise.csv"), h, [("noise", "m", "mincut", f"sigma={s}", s, 1, metric, 1 - s)
+                                                  for s in (0, 0.1, 0.2) for metric in ("pf_correlation", "rand_index")])
+        write_csv(os.path.join(d, "tessellation.csv"), h, [("tessellation", "m", "mincut", f"faces={f}", f, 1, metric, f / 1e4)
+                                                         for f in (250, 1000, 4000) for metric in ("pf_correlation", "rand_index")])
+        write_csv(os.path.join(d, "timing.csv"), h,
+                  [("timing", f"e@{f}", "mincut", "", f, 1, "seconds_per_sample", f * 1e-7) for f in (1000, 2000, 4000)] +
+                  [("timing", "fit", "mincut", "", "", 0, "growth_exponent_seconds_per_sample", 1.0)])
+        write_csv(os.path.join(d, "pose.csv"), h, [("pose", "horse", "mincut", "a|b", 1, 1, "pf_correlation", 0.8),
+                                                 ("pose", "horse", "mincut", "a|b", 1, 1, "top_cut_agreement", 0.7),
+                                                 ("pose", "1", "mincut", "Human", 1, 1, "ri_vs_humans", 0.1)])
+        write_csv(os.path.join(d, "intra-class.csv"), h, [("intra-class", "class", "mincut", "Ant", "", 0, "ri_vs_humans_mean", 0.1),
+                                                        ("intra-class", "class", "mincut", "Ant", "", 0, "ri_vs_humans_std", 0.02),
+                                                        ("intra-class", "summary", "mincut", "varied/stable", "", 0,
+                                                         "ri_vs_humans_std_ratio", 2.0)])
+        write_csv(os.path.join(d, "randomization.csv"), h, [("randomization", "e", "mincut", "noise sigma=0.1", 0.1, 1, "pf_correlation", 0.6),
+                                                          ("randomization", "horse", "mincut", "poses 0|1", 1, 1, "pf_correlation", 0.7),
+                                                          ("randomization", "1", "mincut", "Human", 1, 1, "ri_vs_humans", 0.12)])
+        with open(os.path.join(d, "convergence.json"), "w") as f:
+            json.dump({"git_revision": "test", "options": {"seed": 1, "full": False},
+                       "inputs": {"meshes": [{"path": "m.off"}]}}, f)
+        summary_header = ["method", "category", "models", "cd_models", "cut_discrepancy", "hamming", "hamming_rm",
+                          "hamming_rf", "rand_index", "gce", "lce", "gce_area", "lce_area", "mean_seconds",
+                          "mean_segments", "mean_target_segments", "mean_human_segments"]
+        write_csv(os.path.join(d, "summary.csv"), summary_header,
+                  [(m, c, 2, 2, 0.2, 0.1, 0.1, 0.1, ri, 0.1, 0.05, 0.1, 0.05, 1.5, 6, 6, 7)
+                   for m, ri in (("mincut", 0.1), ("Human", 0.09), ("None", 0.6)) for c in ("all", "Ant")])
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def run_script(self, *args):
+        r = subprocess.run([PY, *args], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+
+    def check_figure(self, base):
+        with open(base + ".png", "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        with open(base + ".pdf", "rb") as f:
+            self.assertEqual(f.read(4), b"%PDF")
+        self.assertGreater(os.path.getsize(base + ".png"), 2000)
+
+    def check_table(self, path, needle="|"):
+        with open(path) as f:
+            text = f.read()
+        self.assertIn(needle, text)
+        self.assertGreater(len(text), 50)
+
+    def test_render_mesh(self):
+        out = os.path.join(self.d, "render.png")
+        self.run_script(os.path.join(REPORTS, "render_mesh.py"), self.mesh, "--partition", self.pf, "-o", out)
+        self.run_script(os.path.join(REPORTS, "render_mesh.py"), self.mesh, "--seg", self.seg, "-o", out)
+        with open(out, "rb") as f:
+            self.assertEqual(f.read(4), b"\x89PNG")
+
+    def test_samples(self):
+        base = os.path.join(self.d, "samples")
+        self.run_script(os.path.join(REPORTS, "fig_samples.py"), self.mesh, "--group", "mincut", self.pf, self.seg,
+                        self.seg, "--group", "kmeans", self.pf, self.seg, "-o", base)
+        self.check_figure(base)
+
+    def test_s_values_concavity_alternatives(self):
+        for name, args in (("fig_s_values.py", [self.mesh, "--pf", "0.05", self.pf, "--pf", "0.1", self.pf]),
+                           ("fig_concavity.py", [self.mesh, self.pf, self.pf]),
+                           ("fig_alternatives.py", ["--panel", "a", self.mesh, self.pf, "--panel", "b", self.mesh, self.pf])):
+            base = os.path.join(self.d, name.replace(".py", ""))
+            self.run_script(os.path.join(REPORTS, name), *args, "-o", base)
+            self.check_figure(base)
+
+    def test_consistent_cuts_and_segmentations(self):
+        base = os.path.join(self.d, "cuts")
+        self.run_script(os.path.join(REPORTS, "fig_consistent_cuts.py"), self.mesh, self.cuts, "-o", base)
+        self.check_figure(base)
+        base = os.path.join(self.d, "segs")
+        self.run_script(os.path.join(REPORTS, "fig_segmentations.py"), "--row", self.mesh, f"ours={self.seg}",
+                        f"human={self.seg}", "-o", base)
+        self.check_figure(base)
+
+    def test_experiment_figures(self):
+        base = os.path.join(self.d, "conv")
+        self.run_script(os.path.join(REPORTS, "fig_convergence.py"), os.path.join(self.d, "convergence.csv"), "-o", base,
+                        "--meta", os.path.join(self.d, "convergence.json"))
+        self.check_figure(base)
+        for name, x in (("noise", "sigma"), ("tessellation", "faces")):
+            base = os.path.join(self.d, "ladder_" + name)
+            self.run_script(os.path.join(REPORTS, "fig_ladder.py"), "--panel", "one", self.mesh, self.pf, "--panel", "two",
+                            self.mesh, self.pf, "--csv", os.path.join(self.d, name + ".csv"), "--xlabel", x, "-o", base)
+            self.check_figure(base)
+        base = os.path.join(self.d, "pose")
+        self.run_script(os.path.join(REPORTS, "fig_pose.py"), "--pose", self.mesh, self.pf, "--pose", self.mesh, self.pf,
+                        "--instance", self.mesh, self.pf, "--csv", os.path.join(self.d, "pose.csv"), "-o", base)
+        self.check_figure(base)
+
+    def test_tables(self):
+        md, tex = os.path.join(self.d, "t.md"), os.path.join(self.d, "t.tex")
+        self.run_script(os.path.join(REPORTS, "tables", "eval_summary.py"), os.path.join(self.d, "summary.csv"), "-o", md,
+                        "--latex", tex)
+        self.check_table(md, "| mincut")
+        self.check_table(tex, r"\begin{tabular}")
+        self.run_script(os.path.join(REPORTS, "tables", "timing.py"), os.path.join(self.d, "timing.csv"), "-o", md, "--latex", tex)
+        self.check_table(md, "1.00")
+        self.check_table(tex, r"\hline")
+        self.run_script(os.path.join(REPORTS, "tables", "stability.py"), self.d, "-o", md, "--latex", tex)
+        for section in ("Convergence", "Noise", "Tessellation", "Pose", "Intra-class", "Randomization"):
+            self.check_table(md, section)
+
+    def test_scripts_only_read_results(self):
+        # The figure and table scripts never import the C++ side or run programs.
+        for name in os.listdir(REPORTS):
+            if name.endswith(".py") and name != "make_all.py":
+                with open(os.path.join(REPORTS, name)) as f:
+                    text = f.read()
+                self.assertNotIn("subprocess", text, name)
+
+
+if __name__ == "__main__":
+    unittest.main()
