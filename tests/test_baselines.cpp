@@ -139,8 +139,11 @@ TEST(Concavity, EdgeFunctionIsOneMinusWeight) {
   const std::vector<double> f = concavity_edge_function(g);
   for (int a = 0; a < g.num_arcs(); ++a) {
     EXPECT_DOUBLE_EQ(f[a], 1.0 - g.concavity_weight[a]);
-    if (g.dihedral_angle[a] < std::numbers::pi - 1e-9) EXPECT_NEAR(f[a], 1.0 - 1.0 / 1024, 1e-12);
-    else EXPECT_DOUBLE_EQ(f[a], 0.0);
+    if (g.dihedral_angle[a] < std::numbers::pi - 1e-9) {
+      EXPECT_NEAR(f[a], 1.0 - 1.0 / 1024, 1e-12);
+    } else {
+      EXPECT_DOUBLE_EQ(f[a], 0.0);
+    }
   }
 }
 

@@ -210,7 +210,9 @@ TEST(PartitionFunction, ScoreWeightingFavoursCheapCuts) {
   o.weighting = SampleWeighting::Score;
   const PartitionResult r = compute_partition_function(g, mincut_factory(), o);
   for (size_t i = 0; i < r.samples.size(); ++i) {
-    if (!r.samples[i].cut_arcs.empty()) EXPECT_DOUBLE_EQ(r.sample_weight[i], 1.0 / r.samples[i].score);
+    if (!r.samples[i].cut_arcs.empty()) {
+      EXPECT_DOUBLE_EQ(r.sample_weight[i], 1.0 / r.samples[i].score);
+    }
   }
   for (double v : r.value) {
     EXPECT_GE(v, 0.0);
