@@ -33,6 +33,13 @@ int find_root(std::vector<int>& parent, int x) {
   return x;
 }
 
+// The per-incidence copy of the traversal costs that Dijkstra reads.
+void refresh_incident_costs(DualGraph& g) {
+  g.incident_traversal_cost.assign(g.incident_arc.size(), 0.0);
+  if (g.traversal_cost.size() != g.arc_nodes.size()) return;  // a hand-built graph without costs
+  for (size_t k = 0; k < g.incident_arc.size(); ++k) g.incident_traversal_cost[k] = g.traversal_cost[g.incident_arc[k]];
+}
+
 // Fills offsets/neighbor/incident_arc from arc_nodes (incidences in arc order).
 void build_csr(DualGraph& g) {
   const int n = g.num_nodes();
@@ -52,10 +59,7 @@ void build_csr(DualGraph& g) {
     g.neighbor[fill[v]] = u;
     g.incident_arc[fill[v]++] = a;
   }
-  g.incident_traversal_cost.resize(g.incident_arc.size());
-  for (size_t k = 0; k < g.incident_arc.size(); ++k) {
-    g.incident_traversal_cost[k] = g.arc_nodes.size() == g.traversal_cost.size() ? g.traversal_cost[g.incident_arc[k]] : 0.0;
-  }
+  refresh_incident_costs(g);
 }
 
 void label_components(DualGraph& g) {
@@ -89,8 +93,7 @@ void recompute_arc_costs(DualGraph& g) {
     g.cut_cost[a] = g.edge_length[a] * w;
     g.traversal_cost[a] = (g.node_centroid[g.arc_nodes[a][0]] - g.node_centroid[g.arc_nodes[a][1]]).norm() / w;
   }
-  g.incident_traversal_cost.resize(g.incident_arc.size());
-  for (size_t k = 0; k < g.incident_arc.size(); ++k) g.incident_traversal_cost[k] = g.traversal_cost[g.incident_arc[k]];
+  refresh_incident_costs(g);
 }
 
 DualGraph build_dual_graph(const TriangleMesh& mesh, const DualGraphOptions& options, MeshSummary* summary) {

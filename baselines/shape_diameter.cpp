@@ -8,6 +8,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/mesh_segmentation.h>
 
+#include <algorithm>
+#include <cmath>
 #include <deque>
 
 namespace randcuts {
@@ -101,9 +103,16 @@ std::vector<int> shape_diameter_segmentation(const TriangleMesh& mesh, const Dua
   auto sdf = cm.mesh.add_property_map<FaceIndex, double>("f:sdf", 0.0).first;
   auto segment = cm.mesh.add_property_map<FaceIndex, std::size_t>("f:segment", 0).first;
   CGAL::sdf_values(cm.mesh, sdf, options.cone_angle, static_cast<std::size_t>(options.rays), true);
-  CGAL::segmentation_from_sdf_values(cm.mesh, sdf, segment, static_cast<std::size_t>(clusters),
-                                     options.smoothing_lambda);
+  // CGAL's clustering does not return when there are fewer distinct SDF values
+  // than clusters (e.g. a regular tetrahedron): ask for at most that many.
+  std::vector<double> values;
+  for (const auto f : cm.mesh.faces()) values.push_back(sdf[f]);
+  std::sort(values.begin(), values.end());
+  const auto distinct = std::unique(values.begin(), values.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; });
+  const int levels = std::min<int>(clusters, static_cast<int>(distinct - values.begin()));
   std::vector<int> labels(graph.num_nodes(), 0);
+  if (levels < 2) return labels;
+  CGAL::segmentation_from_sdf_values(cm.mesh, sdf, segment, static_cast<std::size_t>(levels), options.smoothing_lambda);
   std::vector<char> known(graph.num_nodes(), 0);
   for (int u = 0; u < graph.num_nodes(); ++u) {
     if (cm.face_of_node[u] != SurfaceMesh::null_face()) {

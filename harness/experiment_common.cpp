@@ -162,10 +162,7 @@ std::vector<int> compute_segmentation_of(const PreparedMesh& m, const MethodSett
 }
 
 uint64_t unit_seed(uint64_t seed, const std::string& identity) {
-  const std::string h = sha256_hex(identity);
-  uint64_t x = 0;
-  for (int i = 0; i < 16; ++i) x = (x << 4) | static_cast<uint64_t>(std::stoi(h.substr(i, 1), nullptr, 16));
-  return derive_seed(seed, x);
+  return derive_seed(seed, std::stoull(sha256_hex(identity).substr(0, 16), nullptr, 16));
 }
 
 Json file_record(const std::string& path) { return {{"path", path}, {"sha256", sha256_file(path)}}; }

@@ -189,6 +189,19 @@ TEST(ShapeDiameter, SegmentationSeparatesTubeFromSpheres) {
   for (int l : tube_labels) EXPECT_EQ(sphere_labels.count(l), 0u) << "a segment spans tube and sphere";
 }
 
+TEST(ShapeDiameter, ReturnsOnMeshesWithIdenticalDiameters) {
+  // CGAL's clustering never returns if asked for more clusters than distinct
+  // SDF values; a regular tetrahedron has one value.
+  TriangleMesh tetra;
+  const double s = 1.0 / std::sqrt(2.0);
+  tetra.vertices = {Vec3(1, 0, -s), Vec3(-1, 0, -s), Vec3(0, 1, s), Vec3(0, -1, s)};
+  tetra.faces = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  tetra.face_source = {0, 1, 2, 3};
+  tetra.num_input_polygons = 4;
+  const DualGraph g = build_dual_graph(tetra);
+  EXPECT_EQ(shape_diameter_segmentation(tetra, g, 5, {}), std::vector<int>(4, 0));
+}
+
 TEST(Baselines, AreRegisteredWithTheirKinds) {
   const Registry& r = builtin_registry();
   EXPECT_EQ(r.get("typical-cuts").kinds(), "segmenter");

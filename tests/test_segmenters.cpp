@@ -70,8 +70,11 @@ TEST(MinCut, EveryBackEndDrawsTheSameSamples) {
     for (uint64_t i = 0; i < 10; ++i) {
       Rng rng(i);
       const auto labels = seg.sample(g, rng).labels;
-      if (reference.size() < 10) reference.push_back(labels);
-      else EXPECT_EQ(labels, reference[i]) << name;
+      if (reference.size() < 10) {
+        reference.push_back(labels);
+      } else {
+        EXPECT_EQ(labels, reference[i]) << name;
+      }
     }
   }
 }

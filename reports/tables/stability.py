@@ -22,7 +22,11 @@ def mean(v):
 
 
 def fmt(x, d=3):
-    return "" if x is None else f"{x:.{d}f}"
+    if x is None:
+        return ""
+    if abs(x) < 0.5 * 10 ** -d:
+        x = 0.0  # no "-0.000" from round-off
+    return f"{x:.{d}f}"
 
 
 def rows_of(d, name):
