@@ -74,6 +74,34 @@ int BoykovKolmogorovFlow::next_active() {
   return -1;
 }
 
+// Growth: extends u's tree (the sink tree if kSink) by free neighbours reached
+// through arcs with residual capacity in the tree's direction; returns the
+// source-to-sink incidence where it meets the other tree, or -1.
+template <bool kSink>
+int BoykovKolmogorovFlow::grow(int u) {
+  const Node nu = node_[u];
+  const int end = node_[u + 1].first;
+  for (int k = nu.first; k < end; ++k) {
+    const Arc& a = arc_[k];
+    if ((kSink ? arc_[a.sister].residual : a.residual) == 0) continue;
+    Node& nv = node_[a.head];
+    if (nv.parent == kNone) {
+      nv.is_sink = kSink;
+      nv.parent = a.sister;
+      nv.timestamp = nu.timestamp;
+      nv.dist = nu.dist + 1;
+      set_active(a.head);
+    } else if (nv.is_sink != kSink) {
+      return kSink ? a.sister : k;
+    } else if (nv.timestamp <= nu.timestamp && nv.dist > nu.dist) {
+      nv.parent = a.sister;
+      nv.timestamp = nu.timestamp;
+      nv.dist = nu.dist + 1;
+    }
+  }
+  return -1;
+}
+
 int64_t BoykovKolmogorovFlow::solve(const std::vector<int64_t>& capacity, int s, int t) {
   const int n = graph_.num_nodes();
   const int m = static_cast<int>(arc_.size());
@@ -108,51 +136,7 @@ int64_t BoykovKolmogorovFlow::solve(const std::vector<int64_t>& capacity, int s,
       u = next_active();
       if (u < 0) break;
     }
-    // Growth: extend u's tree by free neighbours; stop at the other tree.
-    const Node nu = node_[u];
-    const int end = node_[u + 1].first;
-    int middle = -1;
-    if (!nu.is_sink) {
-      for (int k = nu.first; k < end; ++k) {
-        const Arc& a = arc_[k];
-        if (a.residual == 0) continue;
-        Node& nv = node_[a.head];
-        if (nv.parent == kNone) {
-          nv.is_sink = 0;
-          nv.parent = a.sister;
-          nv.timestamp = nu.timestamp;
-          nv.dist = nu.dist + 1;
-          set_active(a.head);
-        } else if (nv.is_sink) {
-          middle = k;
-          break;
-        } else if (nv.timestamp <= nu.timestamp && nv.dist > nu.dist) {
-          nv.parent = a.sister;
-          nv.timestamp = nu.timestamp;
-          nv.dist = nu.dist + 1;
-        }
-      }
-    } else {
-      for (int k = nu.first; k < end; ++k) {
-        const Arc& a = arc_[k];
-        if (arc_[a.sister].residual == 0) continue;
-        Node& nv = node_[a.head];
-        if (nv.parent == kNone) {
-          nv.is_sink = 1;
-          nv.parent = a.sister;
-          nv.timestamp = nu.timestamp;
-          nv.dist = nu.dist + 1;
-          set_active(a.head);
-        } else if (!nv.is_sink) {
-          middle = a.sister;
-          break;
-        } else if (nv.timestamp <= nu.timestamp && nv.dist > nu.dist) {
-          nv.parent = a.sister;
-          nv.timestamp = nu.timestamp;
-          nv.dist = nu.dist + 1;
-        }
-      }
-    }
+    const int middle = node_[u].is_sink ? grow<true>(u) : grow<false>(u);
     ++time_;
     if (middle < 0) continue;
     current = u;  // u may have more paths: continue with it

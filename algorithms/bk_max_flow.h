@@ -44,6 +44,8 @@ class BoykovKolmogorovFlow {
   int next_active();
   void augment(int middle);
   template <bool kSink>
+  int grow(int u);
+  template <bool kSink>
   void adopt(int u);
 
   const DualGraph& graph_;

@@ -3,6 +3,7 @@
 #include "algorithms/errors.h"
 
 #include <charconv>
+#include <sstream>
 #include <cmath>
 
 namespace randcuts {
@@ -97,6 +98,13 @@ std::string format_double(double value) {
   char buf[64];
   const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
   return std::string(buf, ptr);
+}
+
+std::vector<std::string> split_list(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, separator);) out.push_back(item);
+  return out;
 }
 
 }  // namespace randcuts

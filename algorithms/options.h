@@ -47,4 +47,7 @@ std::map<std::string, std::string> parse_assignments(const std::vector<std::stri
 // Shortest text that reads back to the same double.
 std::string format_double(double value);
 
+// The items of a `separator`-separated list ("a,b" -> {"a", "b"}; "" -> {}).
+std::vector<std::string> split_list(const std::string& text, char separator = ',');
+
 }  // namespace randcuts

@@ -3,7 +3,6 @@
 #include "algorithms/errors.h"
 #include "algorithms/mixture_segmenter.h"
 
-#include <sstream>
 
 namespace randcuts {
 
@@ -67,14 +66,8 @@ MethodInfo mixture_method() {
   m.options = {{"methods", "mincut,kmeans,hierarchical", "member segmenters (their default options)"},
                {"weights", "1,1,1", "relative probability of each member"}};
   m.create_segmenter = [](const OptionValues& v) -> std::unique_ptr<Segmenter> {
-    auto split = [](const std::string& s) {
-      std::vector<std::string> out;
-      std::stringstream ss(s);
-      for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
-      return out;
-    };
-    const std::vector<std::string> names = split(v.get_string("methods"));
-    const std::vector<std::string> weights = split(v.get_string("weights"));
+    const std::vector<std::string> names = split_list(v.get_string("methods"));
+    const std::vector<std::string> weights = split_list(v.get_string("weights"));
     if (names.size() != weights.size() || names.empty()) {
       throw InvalidArgumentError("mixture: give one weight per method");
     }

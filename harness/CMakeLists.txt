@@ -13,6 +13,7 @@ add_library(randcuts_harness STATIC
   cmd_segment.cpp
   cmd_transform.cpp
   metrics.cpp
+  progress.cpp
   outputs.cpp
   evaluation.cpp
   experiment_common.cpp

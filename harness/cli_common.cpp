@@ -3,27 +3,21 @@
 #include "algorithms/errors.h"
 #include "algorithms/mesh_io.h"
 #include "algorithms/parallel.h"
+#include "harness/progress.h"
 
-#include <chrono>
 #include <iostream>
 
 namespace randcuts {
 
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-}  // namespace
-
 LoadedMesh load_mesh(const std::string& path, const DualGraphOptions& options) {
   LoadedMesh out;
   out.path = path;
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   const std::string buffer = read_file(path);
   out.sha256 = sha256_hex(buffer);
   out.mesh = read_mesh_from_buffer(buffer, format_from_extension(path), path);
   out.read_seconds = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
+  t0 = Clock::now();
   out.graph = build_dual_graph(out.mesh, options, &out.summary);
   out.graph_seconds = seconds_since(t0);
   return out;
@@ -120,7 +114,7 @@ PartitionResult run_partition(const MeshContext& ctx, const Registry& registry, 
         ctx.graph, [&] { return m.create_segmenter(values); }, options, &interrupt_flag());
   }
   if (m.edge_function) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     PartitionResult r;
     r.value = m.edge_function(ctx, values);
     r.samples_requested = r.samples_completed = 0;

@@ -2,23 +2,12 @@
 #include "datasets/psb.h"
 #include "harness/cli.h"
 #include "harness/cli_common.h"
+#include "harness/evaluation.h"
 #include "harness/metrics.h"
 
 #include <iostream>
 
 namespace randcuts {
-
-Json metrics_json(const SegmentationMetrics& m) {
-  return {{"cut_discrepancy", m.cut_discrepancy_defined() ? Json(m.cut_discrepancy) : Json(nullptr)},
-          {"hamming", m.hamming},
-          {"hamming_rm", m.hamming_rm},
-          {"hamming_rf", m.hamming_rf},
-          {"rand_index", m.rand_index},
-          {"gce", m.gce},
-          {"lce", m.lce},
-          {"gce_area", m.gce_area},
-          {"lce_area", m.lce_area}};
-}
 
 void add_compare_command(CLI::App& app) {
   struct Args {
@@ -38,7 +27,7 @@ void add_compare_command(CLI::App& app) {
     const std::vector<int> s = read_seg(a->seg, mesh.num_faces());
     std::vector<std::vector<int>> refs;
     for (const auto& r : a->references) refs.push_back(read_seg(r, mesh.num_faces()));
-    std::cout << metrics_json(average_against(metric_mesh, s, refs)).dump(2) << "\n";
+    std::cout << metrics_to_json(average_against(metric_mesh, s, refs)).dump(2) << "\n";
   });
 }
 

@@ -8,17 +8,16 @@
 #include "harness/cli_common.h"
 #include "harness/cli_state.h"
 #include "harness/evaluation.h"
+#include "harness/progress.h"
 #include "harness/reports_bridge.h"
 
 #include <algorithm>
 #include <charconv>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <set>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -28,9 +27,7 @@ namespace {
 
 std::vector<int> parse_model_list(const std::string& text) {
   std::vector<int> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  for (const std::string& item : split_list(text)) {
     const auto dash = item.find('-');
     auto num = [&](const std::string& s) {
       int v = 0;
@@ -45,13 +42,6 @@ std::vector<int> parse_model_list(const std::string& text) {
     }
   }
   return out;
-}
-
-std::string format_duration(double seconds) {
-  const int s = static_cast<int>(seconds + 0.5);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%d:%02d", s / 60, s % 60);
-  return buf;
 }
 
 }  // namespace
@@ -83,7 +73,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "models evaluated in parallel (0 = all cores); results do not depend on it")
       ->capture_default_str();
   cmd->callback([a] {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     const Registry& registry = builtin_registry();
     const OptionValues values = a->method.resolve(registry);
     const std::string label = a->label.empty() ? values.method() : a->label;
@@ -92,9 +82,7 @@ void add_eval_command(CLI::App& app) {
     SegmentPipelineOptions seg_options = a->segmentation.options(sampling, DualGraphOptions{});
     std::set<ReferenceRow> references;
     if (a->references != "off") {
-      std::stringstream ss(a->references);
-      std::string r;
-      while (std::getline(ss, r, ',')) {
+      for (const std::string& r : split_list(a->references)) {
         if (r == "human") references.insert(ReferenceRow::Human);
         else if (r == "none") references.insert(ReferenceRow::None);
         else if (r == "every") references.insert(ReferenceRow::Every);
@@ -131,14 +119,8 @@ void add_eval_command(CLI::App& app) {
     auto result_path = [&](const std::string& row, int id) {
       return out / "results" / row / (std::to_string(id) + ".json");
     };
-    auto cached = [&](const std::string& row, int id, const std::string& want) -> bool {
-      const fs::path p = result_path(row, id);
-      if (!fs::exists(p)) return false;
-      try {
-        return Json::parse(read_file(p.string())).value("config", "") == want;
-      } catch (const std::exception&) {
-        return false;
-      }
+    auto cached = [&](const std::string& row, int id, const std::string& want) {
+      return json_file_has(result_path(row, id).string(), "config", want);
     };
     auto save = [&](const std::string& row, const ModelResult& r, const std::string& cfg) {
       Json j = model_result_json(r);
@@ -147,18 +129,18 @@ void add_eval_command(CLI::App& app) {
     };
 
     std::mutex io;
-    int done = 0;
     double work_seconds = 0;
     bool interrupted = false;
     const int total = static_cast<int>(models.size());
     const int jobs = std::min(resolve_threads(a->jobs), std::max(total, 1));
+    ProgressLog progress(total);
     std::cerr << "eval: " << total << " models, rows: " << (a->references_only ? "" : label + " ")
               << a->references << ", " << jobs << " jobs -> " << out.string() << "\n";
     parallel_for_prefix(
         total, jobs,
         [&](int, int64_t index) {
           const PsbModel& pm = *models[index];
-          const auto start = std::chrono::steady_clock::now();
+          const auto start = Clock::now();
           std::vector<std::pair<std::string, bool>> todo;  // (row, is reference)
           for (ReferenceRow r : references) {
             if (!cached(to_string(r), pm.id, "reference")) todo.emplace_back(to_string(r), true);
@@ -194,15 +176,12 @@ void add_eval_command(CLI::App& app) {
             }
             if (status == "cached") status = "references";
           }
-          const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const double secs = seconds_since(start);
+          char what[160];
+          std::snprintf(what, sizeof what, "%3d %-9s %s", pm.id, pm.category.c_str(), status.c_str());
           std::lock_guard<std::mutex> lock(io);
-          ++done;
           work_seconds += secs;
-          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          const double eta = done > 0 ? elapsed / done * (total - done) : 0.0;
-          std::fprintf(stderr, "[%3d/%d] %3d %-9s %s  elapsed %s  remaining ~%s\n", done, total, pm.id,
-                       pm.category.c_str(), status.c_str(), format_duration(elapsed).c_str(),
-                       format_duration(eta).c_str());
+          progress.finished(what);
         },
         &interrupt_flag());
     interrupted = interrupted || interrupt_flag().load();
@@ -249,7 +228,7 @@ void add_eval_command(CLI::App& app) {
     meta["rows"] = rows;
     meta["interrupted"] = interrupted;
     meta["timings_seconds"] = {
-        {"wall", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
+        {"wall", seconds_since(t0)},
         {"model_work", work_seconds}};
     write_json_file((out / "eval.json").string(), meta);
     std::vector<std::pair<std::string, std::string>> outputs = {

@@ -9,7 +9,6 @@
 
 #include <charconv>
 #include <iostream>
-#include <sstream>
 
 namespace randcuts {
 
@@ -46,10 +45,7 @@ void add_experiment_command(CLI::App& app) {
     o.full = a->full;
     o.threads = a->threads;
     o.meshes = a->meshes;
-    if (!a->methods.empty()) {
-      std::stringstream ss(a->methods);
-      for (std::string m; std::getline(ss, m, ',');) o.methods.push_back(m);
-    }
+    o.methods = split_list(a->methods);
     const auto slash = a->shard.find('/');
     auto to_int = [&](const std::string& s) {
       int v = 0;

@@ -6,8 +6,8 @@
 #include "harness/outputs.h"
 
 #include "datasets/psb.h"
+#include "harness/progress.h"
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 
@@ -40,7 +40,7 @@ void add_common(CLI::App& cmd, PartitionArgs& a) {
 }
 
 void run(const PartitionArgs& a, bool with_cuts) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   const Registry& registry = builtin_registry();
   const OptionValues values = a.method.resolve(registry);
   PartitionOptions options = a.sampling.options();
@@ -87,7 +87,7 @@ void run(const PartitionArgs& a, bool with_cuts) {
     write_json_file(a.cuts_json_path, doc);
     outputs.emplace_back("most consistent cuts", a.cuts_json_path);
   }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double total = seconds_since(t0);
   if (!a.json.empty()) {
     Json j = provenance_json(command_line());
     j["command"] = with_cuts ? "cuts" : "partition";

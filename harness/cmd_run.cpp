@@ -8,8 +8,8 @@
 #include "harness/cli_state.h"
 #include "harness/outputs.h"
 #include "harness/segment_pipeline.h"
+#include "harness/progress.h"
 
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 
@@ -35,7 +35,7 @@ void add_run_command(CLI::App& app) {
   add_segmentation_options(*cmd, a->segmentation);
   add_graph_options(*cmd, a->graph);
   cmd->callback([a] {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     const Registry& registry = builtin_registry();
     const OptionValues values = a->method.resolve(registry);
     PartitionOptions sampling = a->sampling.options();
@@ -85,7 +85,7 @@ void add_run_command(CLI::App& app) {
                             {"dual_graph", m.graph_seconds},
                             {"partition_function", pf.seconds},
                             {"segmentation", seg.seconds_decimation + seg.seconds_segmentation + seg.seconds_transfer},
-                            {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+                            {"total", seconds_since(t0)}};
     write_json_file(dir + "/run.json", j);
     outputs.emplace_back("run metadata", dir + "/run.json");
     std::cerr << values.method() << ": " << pf.samples_completed << " samples in " << pf.seconds << " s; "

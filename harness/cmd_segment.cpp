@@ -7,9 +7,9 @@
 #include "harness/cli_state.h"
 #include "harness/outputs.h"
 #include "harness/segment_pipeline.h"
+#include "harness/progress.h"
 
 #include <charconv>
-#include <chrono>
 #include <iostream>
 
 namespace randcuts {
@@ -67,7 +67,7 @@ void add_segment_command(CLI::App& app) {
   cmd->add_option("--ply", a->ply, "PLY with one colour per segment");
   cmd->add_option("--json", a->json, "write run metadata JSON");
   cmd->callback([a] {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     const Registry& registry = builtin_registry();
     const OptionValues values = a->method.resolve(registry);
     const PartitionOptions sampling = a->sampling.options();
@@ -93,7 +93,7 @@ void add_segment_command(CLI::App& app) {
                        {"threads", sampling.threads}, {"weighting", to_string(sampling.weighting)}};
       j["segmentation"] = segment_pipeline_json(options, r);
       j["timings_seconds"] = {{"read", m.read_seconds}, {"dual_graph", m.graph_seconds},
-                              {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+                              {"total", seconds_since(t0)}};
       write_json_file(a->json, j);
       outputs.emplace_back("run metadata", a->json);
     }

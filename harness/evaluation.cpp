@@ -3,10 +3,10 @@
 #include "algorithms/errors.h"
 #include "algorithms/mesh_io.h"
 #include "algorithms/options.h"
+#include "harness/progress.h"
 
 #include <algorithm>
 #include <charconv>
-#include <chrono>
 #include <map>
 #include <set>
 
@@ -30,8 +30,33 @@ int count_segments(const std::vector<int>& labels) {
 }
 }  // namespace
 
+Json metrics_to_json(const SegmentationMetrics& m) {
+  return {{"cut_discrepancy", number_or_null(m.cut_discrepancy)},
+          {"hamming", m.hamming},
+          {"hamming_rm", m.hamming_rm},
+          {"hamming_rf", m.hamming_rf},
+          {"rand_index", m.rand_index},
+          {"gce", m.gce},
+          {"lce", m.lce},
+          {"gce_area", m.gce_area},
+          {"lce_area", m.lce_area}};
+}
+
+SegmentationMetrics metrics_from_json(const Json& j) {
+  SegmentationMetrics m;
+  m.cut_discrepancy = number_or_nan(j.at("cut_discrepancy"));
+  m.hamming = j.at("hamming");
+  m.hamming_rm = j.at("hamming_rm");
+  m.hamming_rf = j.at("hamming_rf");
+  m.rand_index = j.at("rand_index");
+  m.gce = j.at("gce");
+  m.lce = j.at("lce");
+  m.gce_area = j.at("gce_area");
+  m.lce_area = j.at("lce_area");
+  return m;
+}
+
 Json model_result_json(const ModelResult& r) {
-  const SegmentationMetrics& m = r.metrics;
   return {{"id", r.id},
           {"category", r.category},
           {"method", r.method},
@@ -40,16 +65,7 @@ Json model_result_json(const ModelResult& r) {
           {"segments", r.segments},
           {"human_segmentations", r.human_segmentations},
           {"human_mean_segments", r.human_mean_segments},
-          {"metrics",
-           {{"cut_discrepancy", number_or_null(m.cut_discrepancy)},
-            {"hamming", m.hamming},
-            {"hamming_rm", m.hamming_rm},
-            {"hamming_rf", m.hamming_rf},
-            {"rand_index", m.rand_index},
-            {"gce", m.gce},
-            {"lce", m.lce},
-            {"gce_area", m.gce_area},
-            {"lce_area", m.lce_area}}},
+          {"metrics", metrics_to_json(r.metrics)},
           {"seconds", r.seconds},
           {"details", r.details}};
 }
@@ -64,16 +80,7 @@ ModelResult model_result_from_json(const Json& j) {
   r.segments = j.at("segments");
   r.human_segmentations = j.at("human_segmentations");
   r.human_mean_segments = j.at("human_mean_segments");
-  const Json& m = j.at("metrics");
-  r.metrics.cut_discrepancy = number_or_nan(m.at("cut_discrepancy"));
-  r.metrics.hamming = m.at("hamming");
-  r.metrics.hamming_rm = m.at("hamming_rm");
-  r.metrics.hamming_rf = m.at("hamming_rf");
-  r.metrics.rand_index = m.at("rand_index");
-  r.metrics.gce = m.at("gce");
-  r.metrics.lce = m.at("lce");
-  r.metrics.gce_area = m.at("gce_area");
-  r.metrics.lce_area = m.at("lce_area");
+  r.metrics = metrics_from_json(j.at("metrics"));
   r.seconds = j.at("seconds");
   if (j.contains("details")) r.details = j.at("details");
   return r;
@@ -133,9 +140,9 @@ ModelResult evaluate_method(const LoadedModel& m, const Registry& registry, cons
                             const std::string& seg_path, const std::atomic<bool>* stop) {
   ModelResult r = base_result(m, label);
   r.target_segments = options.num_segments;
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   const SegmentPipelineResult seg = segment_mesh(m.mesh, m.graph, registry, method, options, stop);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = seconds_since(t0);
   if (seg.interrupted) throw InterruptedError("model " + std::to_string(r.id) + " was interrupted");
   r.segments = seg.num_segments;
   r.details = segment_pipeline_json(options, seg);
@@ -187,32 +194,18 @@ std::vector<SummaryRow> summarize(const std::vector<ModelResult>& results) {
       row.method = method;
       row.category = category;
       row.models = static_cast<int>(members.size());
-      SegmentationMetrics& s = row.mean;
-      double cd = 0;
+      MetricsMean metrics;
       for (const ModelResult* r : members) {
-        const SegmentationMetrics& m = r->metrics;
-        if (m.cut_discrepancy_defined()) {
-          cd += m.cut_discrepancy;
-          ++row.cd_models;
-        }
-        s.hamming += m.hamming;
-        s.hamming_rm += m.hamming_rm;
-        s.hamming_rf += m.hamming_rf;
-        s.rand_index += m.rand_index;
-        s.gce += m.gce;
-        s.lce += m.lce;
-        s.gce_area += m.gce_area;
-        s.lce_area += m.lce_area;
+        metrics.add(r->metrics);
         row.mean_seconds += r->seconds;
         row.mean_segments += r->segments;
         row.mean_target_segments += r->target_segments;
         row.mean_human_segments += r->human_mean_segments;
       }
+      row.mean = metrics.mean();
+      row.cd_models = metrics.cut_discrepancy_count();
       const double inv = row.models > 0 ? 1.0 / row.models : 0.0;
-      s.cut_discrepancy = row.cd_models > 0 ? cd / row.cd_models : std::numeric_limits<double>::quiet_NaN();
-      for (double* x : {&s.hamming, &s.hamming_rm, &s.hamming_rf, &s.rand_index, &s.gce, &s.lce, &s.gce_area,
-                        &s.lce_area, &row.mean_seconds, &row.mean_segments, &row.mean_target_segments,
-                        &row.mean_human_segments}) {
+      for (double* x : {&row.mean_seconds, &row.mean_segments, &row.mean_target_segments, &row.mean_human_segments}) {
         *x *= inv;
       }
       rows.push_back(row);

@@ -32,6 +32,10 @@ struct ModelResult {
   Json details;              // pipeline metadata (decimation, splits, ...)
 };
 
+// The four metrics as JSON (Cut Discrepancy null when undefined) and back.
+Json metrics_to_json(const SegmentationMetrics& m);
+SegmentationMetrics metrics_from_json(const Json& j);
+
 Json model_result_json(const ModelResult& r);
 ModelResult model_result_from_json(const Json& j);
 

@@ -14,7 +14,6 @@
 
 namespace randcuts {
 
-
 namespace {
 const std::set<std::string> kStable = {"Airplane", "Ant",   "Armadillo", "Bird",  "Chair", "Cup",
                                        "Glasses",  "Hand",  "Octopus",   "Plier", "Teddy"};

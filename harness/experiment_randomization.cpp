@@ -10,7 +10,6 @@
 
 namespace randcuts {
 
-
 std::vector<MethodSetting> randomization_settings(bool full) {
   std::vector<MethodSetting> s = {
       {"mincut", "mincut", {}},

@@ -7,21 +7,13 @@
 #include "algorithms/random.h"
 #include "datasets/synthetic_shapes.h"
 #include "harness/experiment_common.h"
+#include "harness/progress.h"
 
-#include <chrono>
 #include <map>
 #include <mutex>
 #include <set>
 
 namespace randcuts {
-
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-}  // namespace
 
 Experiment timing_experiment() {
   Experiment e;
@@ -54,12 +46,12 @@ Experiment timing_experiment() {
           const uint64_t seed = unit_seed(o.seed, id);
           std::vector<ExperimentRow> rows;
           // One thread: the cost of one sample.
-          auto t = std::chrono::steady_clock::now();
+          auto t = Clock::now();
           const PartitionResult single = partition_of(pm, m, per_sample_runs, seed, 1);
           rows.push_back({pm.name, m.label, "", double(pm.mesh.num_faces()), seed, "seconds_per_sample",
                           seconds_since(t) / per_sample_runs});
           if (pf400) {
-            t = std::chrono::steady_clock::now();
+            t = Clock::now();
             const PartitionResult r = partition_of(pm, m, 400, seed, o.threads);
             rows.push_back({pm.name, m.label, "", double(pm.mesh.num_faces()), seed, "seconds_partition_400",
                             seconds_since(t)});

@@ -4,8 +4,8 @@
 #include "algorithms/mesh_io.h"
 #include "algorithms/options.h"
 #include "harness/cli.h"
+#include "harness/progress.h"
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -67,21 +67,7 @@ Json rows_json(const std::string& key, const std::vector<ExperimentRow>& rows, d
   return {{"key", key}, {"seconds", seconds}, {"rows", list}};
 }
 
-bool unit_done(const fs::path& p, const std::string& key) {
-  if (!fs::exists(p)) return false;
-  try {
-    return Json::parse(read_file(p.string())).value("key", "") == key;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-std::string format_duration(double seconds) {
-  const int s = static_cast<int>(seconds + 0.5);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%d:%02d", s / 60, s % 60);
-  return buf;
-}
+bool unit_done(const fs::path& p, const std::string& key) { return json_file_has(p.string(), "key", key); }
 
 ExperimentRow row_from_json(const Json& r) {
   ExperimentRow row;
@@ -141,7 +127,6 @@ bool run_experiment(const Experiment& e, const ExperimentOptions& o, const std::
   if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count) {
     throw InvalidArgumentError("--shard must be i/n with 1 <= i <= n");
   }
-  const auto t0 = std::chrono::steady_clock::now();
   const ExperimentPlan plan = e.plan(o);
   std::vector<const ExperimentUnit*> mine;
   for (size_t i = 0; i < plan.units.size(); ++i) {
@@ -151,12 +136,12 @@ bool run_experiment(const Experiment& e, const ExperimentOptions& o, const std::
   for (const auto* u : mine) todo += !unit_done(unit_path(o, e.name, u->key), u->key);
   std::cerr << e.name << ": " << plan.units.size() << " units, " << mine.size() << " in this shard, " << todo
             << " to compute -> " << o.out << "\n";
-  int done = 0;
+  ProgressLog progress(todo);
   for (const auto* u : mine) {
     if (stop && stop->load()) break;
     const fs::path p = unit_path(o, e.name, u->key);
     if (unit_done(p, u->key)) continue;
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     std::vector<ExperimentRow> rows;
     try {
       rows = u->run();
@@ -164,12 +149,11 @@ bool run_experiment(const Experiment& e, const ExperimentOptions& o, const std::
       break;
     }
     if (stop && stop->load()) break;  // a unit cut short by an interruption is not saved
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double secs = seconds_since(start);
     write_json_file(p.string(), rows_json(u->key, rows, secs));
-    ++done;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "[%d/%d] %s  %.1f s  elapsed %s  remaining ~%s\n", done, todo, u->label.c_str(), secs,
-                 format_duration(elapsed).c_str(), format_duration(elapsed / done * (todo - done)).c_str());
+    char took[32];
+    std::snprintf(took, sizeof took, "  %.1f s", secs);
+    progress.finished(u->label + took);
   }
   int missing = 0;
   for (const auto& u : plan.units) missing += !unit_done(unit_path(o, e.name, u.key), u.key);

@@ -215,56 +215,49 @@ SegmentationMetrics compare_segmentations(const MetricMesh& mesh, const std::vec
   return m;
 }
 
-namespace {
-void accumulate(SegmentationMetrics& sum, const SegmentationMetrics& x, int& cd_count) {
-  sum.hamming += x.hamming;
-  sum.hamming_rm += x.hamming_rm;
-  sum.hamming_rf += x.hamming_rf;
-  sum.rand_index += x.rand_index;
-  sum.gce += x.gce;
-  sum.lce += x.lce;
-  sum.gce_area += x.gce_area;
-  sum.lce_area += x.lce_area;
+void MetricsMean::add(const SegmentationMetrics& x) {
+  sum_.hamming += x.hamming;
+  sum_.hamming_rm += x.hamming_rm;
+  sum_.hamming_rf += x.hamming_rf;
+  sum_.rand_index += x.rand_index;
+  sum_.gce += x.gce;
+  sum_.lce += x.lce;
+  sum_.gce_area += x.gce_area;
+  sum_.lce_area += x.lce_area;
+  ++count_;
   if (x.cut_discrepancy_defined()) {
-    sum.cut_discrepancy = (cd_count == 0 ? 0.0 : sum.cut_discrepancy) + x.cut_discrepancy;
-    ++cd_count;
+    sum_.cut_discrepancy += x.cut_discrepancy;
+    ++cd_count_;
   }
 }
 
-SegmentationMetrics divide(SegmentationMetrics s, int count, int cd_count) {
-  const double inv = count > 0 ? 1.0 / count : 0.0;
-  s.hamming *= inv;
-  s.hamming_rm *= inv;
-  s.hamming_rf *= inv;
-  s.rand_index *= inv;
-  s.gce *= inv;
-  s.lce *= inv;
-  s.gce_area *= inv;
-  s.lce_area *= inv;
-  s.cut_discrepancy = cd_count > 0 ? s.cut_discrepancy / cd_count : std::numeric_limits<double>::quiet_NaN();
-  return s;
+SegmentationMetrics MetricsMean::mean() const {
+  SegmentationMetrics m = sum_;
+  const double inv = count_ > 0 ? 1.0 / count_ : 0.0;
+  for (double* x : {&m.hamming, &m.hamming_rm, &m.hamming_rf, &m.rand_index, &m.gce, &m.lce, &m.gce_area, &m.lce_area}) {
+    *x *= inv;
+  }
+  m.cut_discrepancy = cd_count_ > 0 ? sum_.cut_discrepancy / cd_count_ : std::numeric_limits<double>::quiet_NaN();
+  return m;
 }
-}  // namespace
 
 SegmentationMetrics average_against(const MetricMesh& mesh, const std::vector<int>& s,
                                     const std::vector<std::vector<int>>& references) {
   if (references.empty()) throw InvalidArgumentError("average_against: no reference segmentations");
-  SegmentationMetrics sum;
-  int cd = 0;
-  for (const auto& r : references) accumulate(sum, compare_segmentations(mesh, s, r), cd);
-  return divide(sum, static_cast<int>(references.size()), cd);
+  MetricsMean mean;
+  for (const auto& r : references) mean.add(compare_segmentations(mesh, s, r));
+  return mean.mean();
 }
 
 SegmentationMetrics human_consistency(const MetricMesh& mesh, const std::vector<std::vector<int>>& references) {
   if (references.size() < 2) throw InvalidArgumentError("human_consistency: needs at least two references");
-  SegmentationMetrics sum;
-  int cd = 0;
+  MetricsMean mean;
   for (size_t i = 0; i < references.size(); ++i) {
     std::vector<std::vector<int>> others;
     for (size_t j = 0; j < references.size(); ++j) if (j != i) others.push_back(references[j]);
-    accumulate(sum, average_against(mesh, references[i], others), cd);
+    mean.add(average_against(mesh, references[i], others));
   }
-  return divide(sum, static_cast<int>(references.size()), cd);
+  return mean.mean();
 }
 
 }  // namespace randcuts

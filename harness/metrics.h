@@ -71,6 +71,21 @@ SegmentationMetrics compare_segmentations(const MetricMesh& mesh, const std::vec
 SegmentationMetrics average_against(const MetricMesh& mesh, const std::vector<int>& s,
                                     const std::vector<std::vector<int>>& references);
 
+// Mean of several metric sets as the benchmark averages them: Cut Discrepancy
+// over the inputs where it is defined (NaN when it is defined for none), every
+// other metric over all inputs.
+class MetricsMean {
+ public:
+  void add(const SegmentationMetrics& m);
+  int count() const { return count_; }
+  int cut_discrepancy_count() const { return cd_count_; }
+  SegmentationMetrics mean() const;
+
+ private:
+  SegmentationMetrics sum_{0.0};
+  int count_ = 0, cd_count_ = 0;
+};
+
 // Human row: each reference against the others, averaged per reference, then
 // over references. Needs >= 2 references.
 SegmentationMetrics human_consistency(const MetricMesh& mesh, const std::vector<std::vector<int>>& references);

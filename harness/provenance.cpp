@@ -147,4 +147,13 @@ void write_file_atomic(const std::string& path, const std::string& content) {
 
 void write_json_file(const std::string& path, const Json& json) { write_file_atomic(path, json.dump(2) + "\n"); }
 
+bool json_file_has(const std::string& path, const std::string& field, const std::string& value) {
+  if (!std::filesystem::exists(path)) return false;
+  try {
+    return Json::parse(read_file(path)).value(field, "") == value;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace randcuts

@@ -26,6 +26,11 @@ Json provenance_json(const std::vector<std::string>& command_line);
 void write_file_atomic(const std::string& path, const std::string& content);
 void write_json_file(const std::string& path, const Json& json);
 
+// True when `path` holds a JSON object whose string `field` equals `value`
+// (how resumable commands recognise a finished result); false when the file
+// is missing, unreadable or different.
+bool json_file_has(const std::string& path, const std::string& field, const std::string& value);
+
 // Creates the parent directory of `path` if needed.
 void ensure_parent_directory(const std::string& path);
 

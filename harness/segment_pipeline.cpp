@@ -3,16 +3,9 @@
 #include "algorithms/decimation.h"
 #include "algorithms/errors.h"
 #include "algorithms/surface_transfer.h"
-
-#include <chrono>
+#include "harness/progress.h"
 
 namespace randcuts {
-
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-}  // namespace
 
 SegmentPipelineResult segment_mesh(const TriangleMesh& mesh, const DualGraph& graph, const Registry& registry,
                                    const OptionValues& method, const SegmentPipelineOptions& options,
@@ -22,7 +15,7 @@ SegmentPipelineResult segment_mesh(const TriangleMesh& mesh, const DualGraph& gr
     throw InvalidArgumentError("method '" + info.name + "' cannot segment (it provides: " + info.kinds() + ")");
   }
   SegmentPipelineResult r;
-  auto t = std::chrono::steady_clock::now();
+  auto t = Clock::now();
   TriangleMesh working_mesh;
   const bool decimate_first = options.max_faces > 0 && mesh.num_faces() > options.max_faces;
   if (decimate_first) {
@@ -37,7 +30,7 @@ SegmentPipelineResult segment_mesh(const TriangleMesh& mesh, const DualGraph& gr
   const DualGraph& work_graph = decimate_first ? work_graph_storage : graph;
   r.seconds_decimation = seconds_since(t);
 
-  t = std::chrono::steady_clock::now();
+  t = Clock::now();
   std::vector<int> node_labels;
   if (info.segment && !info.create_segmenter) {
     node_labels = info.segment(MeshContext{work, work_graph}, options.num_segments, method);
@@ -54,7 +47,7 @@ SegmentPipelineResult segment_mesh(const TriangleMesh& mesh, const DualGraph& gr
   }
   r.seconds_segmentation = seconds_since(t);
 
-  t = std::chrono::steady_clock::now();
+  t = Clock::now();
   std::vector<int> work_face_labels = labels_per_face(work_graph, node_labels);
   if (decimate_first) {
     r.face_labels = transfer_face_labels(work, work_face_labels, mesh);

@@ -41,11 +41,7 @@ def main(argv=None):
         ax.set_ylabel("maximum error" if metric == "max_error" else "RMS error")
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=6)
-    foot = figures.provenance(*a.meta)
-    if foot:
-        fig.text(0.01, 0.01, foot, fontsize=5, color="0.4")
-    fig.tight_layout(rect=(0, 0.03, 1, 1))
-    figures.save(fig, a.output)
+    figures.finish(fig, a.output, figures.provenance(*a.meta), bottom=0.03)
 
 
 if __name__ == "__main__":

@@ -55,11 +55,7 @@ def main(argv=None):
             ax.set_xscale("log")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6)
-    foot = figures.provenance(*a.meta)
-    if foot:
-        fig.text(0.01, 0.005, foot, fontsize=5, color="0.4")
-    fig.tight_layout(rect=(0, 0.02, 1, 1))
-    figures.save(fig, a.output)
+    figures.finish(fig, a.output, figures.provenance(*a.meta))
 
 
 if __name__ == "__main__":

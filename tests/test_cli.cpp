@@ -10,8 +10,6 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 #include <sys/wait.h>
@@ -21,13 +19,6 @@ namespace randcuts {
 namespace {
 
 using test::run_cli;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -95,8 +86,8 @@ TEST(Cli, PartitionWritesCsvJsonAndPly) {
   const auto r = run_cli("partition '" + mesh + "' -n 40 --seed 3 -o '" + dir + "/pf.csv' --json '" + dir +
                          "/run.json' --ply '" + dir + "/pf.ply' --convergence '" + dir + "/conv.csv'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(slurp(dir + "/pf.csv").rfind("v0,v1,value\n", 0), 0u);
-  const Json j = Json::parse(slurp(dir + "/run.json"));
+  EXPECT_EQ(read_file(dir + "/pf.csv").rfind("v0,v1,value\n", 0), 0u);
+  const Json j = Json::parse(read_file(dir + "/run.json"));
   EXPECT_EQ(j["method"]["name"], "mincut");
   EXPECT_EQ(j["method"]["options"]["s"], "0.05");
   EXPECT_EQ(j["sampling"]["seed"], 3);
@@ -104,7 +95,7 @@ TEST(Cli, PartitionWritesCsvJsonAndPly) {
   EXPECT_EQ(j["input"]["sha256"].get<std::string>().size(), 64u);
   EXPECT_TRUE(j.contains("git_revision"));
   EXPECT_GT(j["timings_seconds"]["sampling"].get<double>(), 0.0);
-  EXPECT_EQ(count_lines(slurp(dir + "/conv.csv")), 41);
+  EXPECT_EQ(count_lines(read_file(dir + "/conv.csv")), 41);
   EXPECT_TRUE(std::filesystem::file_size(dir + "/pf.ply") > 0);
 }
 
@@ -114,7 +105,7 @@ TEST(Cli, ThreadCountDoesNotChangeTheOutput) {
   for (const char* m : {"mincut", "kmeans", "hierarchical"}) {
     ASSERT_EQ(run_cli("partition '" + mesh + "' -m " + m + " -n 12 --threads 1 -o '" + dir + "/a.csv'").exit_code, 0);
     ASSERT_EQ(run_cli("partition '" + mesh + "' -m " + m + " -n 12 --threads 2 -o '" + dir + "/b.csv'").exit_code, 0);
-    EXPECT_EQ(slurp(dir + "/a.csv"), slurp(dir + "/b.csv")) << m;
+    EXPECT_EQ(read_file(dir + "/a.csv"), read_file(dir + "/b.csv")) << m;
   }
 }
 
@@ -123,14 +114,14 @@ TEST(Cli, CutsAndSegmentAndRun) {
   const std::string mesh = creature_file(dir);
   auto r = run_cli("cuts '" + mesh + "' -n 60 --top 4 --json '" + dir + "/cuts.json'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const Json cuts = Json::parse(slurp(dir + "/cuts.json"));
+  const Json cuts = Json::parse(read_file(dir + "/cuts.json"));
   EXPECT_EQ(cuts["cuts"].size(), 4u);
   EXPECT_GE(cuts["cuts"][0]["consistency"].get<double>(), cuts["cuts"][3]["consistency"].get<double>());
   r = run_cli("segment '" + mesh + "' -k 5 -n 60 -o '" + dir + "/s.seg' --ply '" + dir + "/s.ply' --json '" + dir +
               "/s.json'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(count_lines(slurp(dir + "/s.seg")), make_voxel_creature(2).mesh.num_faces());
-  EXPECT_EQ(Json::parse(slurp(dir + "/s.json"))["segmentation"]["segments"], 5);
+  EXPECT_EQ(count_lines(read_file(dir + "/s.seg")), make_voxel_creature(2).mesh.num_faces());
+  EXPECT_EQ(Json::parse(read_file(dir + "/s.json"))["segmentation"]["segments"], 5);
   r = run_cli("run '" + mesh + "' -n 60 --out '" + dir + "/out'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"partition.csv", "partition.ply", "cuts.json", "segmentation.seg", "segmentation.ply",
@@ -164,12 +155,12 @@ TEST(Cli, InterruptSavesFinishedSamples) {
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  const Json j = Json::parse(slurp(json));
+  const Json j = Json::parse(read_file(json));
   EXPECT_TRUE(j["sampling"]["interrupted"].get<bool>());
   const int done = j["sampling"]["samples_completed"];
   EXPECT_GT(done, 0);
   EXPECT_LT(done, 100000000);
-  EXPECT_EQ(slurp(csv).rfind("v0,v1,value\n", 0), 0u);
+  EXPECT_EQ(read_file(csv).rfind("v0,v1,value\n", 0), 0u);
 }
 
 }  // namespace

@@ -4,24 +4,18 @@
 #include "harness/provenance.h"
 #include "tests/test_support.h"
 
+#include "algorithms/mesh_io.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace randcuts {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-  std::istringstream in(slurp(path));
+  std::istringstream in(read_file(path));
   std::string line;
   std::getline(in, line);
   std::vector<std::string> header;
@@ -38,14 +32,7 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::string& path
   return rows;
 }
 
-class Eval : public ::testing::Test {
- protected:
-  void SetUp() override {
-    psb_ = psb_dir_from_environment();
-    if (psb_.empty()) GTEST_SKIP() << "PSB data not found: set RANDCUTS_DATA_DIR or RANDCUTS_PSB_DIR (scripts/prepare-data.sh)";
-  }
-  std::string psb_;
-};
+class Eval : public test::PsbTest {};
 
 TEST_F(Eval, SmallSubsetEndToEnd) {
   const std::string out = test::temp_dir("eval");
@@ -71,21 +58,21 @@ TEST_F(Eval, SmallSubsetEndToEnd) {
   EXPECT_EQ(summary.front().at("method"), "mincut");
   EXPECT_EQ(summary.front().at("category"), "all");
   EXPECT_TRUE(std::filesystem::exists(out + "/summary.md"));
-  const Json meta = Json::parse(slurp(out + "/eval.json"));
+  const Json meta = Json::parse(read_file(out + "/eval.json"));
   EXPECT_FALSE(meta["interrupted"].get<bool>());
-  const std::string first = slurp(out + "/per_mesh.csv");
+  const std::string first = read_file(out + "/per_mesh.csv");
 
   // Resuming: nothing is recomputed, the table is the same.
   r = test::run_cli("eval '" + psb_ + "' --models " + models + " -n 100 --out '" + out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("cached"), std::string::npos);
-  EXPECT_EQ(slurp(out + "/per_mesh.csv"), first);
+  EXPECT_EQ(read_file(out + "/per_mesh.csv"), first);
 
   // A different selection and one job give the same per-model results (seeds derive from the model id).
   const std::string out2 = test::temp_dir("eval-one-job");
   r = test::run_cli("eval '" + psb_ + "' --models 342 -n 100 --jobs 1 --references off --out '" + out2 + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(slurp(out2 + "/seg/mincut/342.seg"), slurp(out + "/seg/mincut/342.seg"));
+  EXPECT_EQ(read_file(out2 + "/seg/mincut/342.seg"), read_file(out + "/seg/mincut/342.seg"));
 
   // Changing an option invalidates the cached method row only.
   r = test::run_cli("eval '" + psb_ + "' --models 125 -n 50 --out '" + out + "'");

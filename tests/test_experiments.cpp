@@ -10,19 +10,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace randcuts {
 
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // The rows that must be reproducible: everything but wall-clock timings.
 std::string without_timings(const std::string& csv) {
@@ -50,11 +42,11 @@ TEST(Experiments, ConvergenceWritesLongFormatAndResumes) {
   const std::string args = "experiment convergence --meshes '" + dir + "/creature.off' --out '" + dir + "/out'";
   auto r = test::run_cli(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string csv = slurp(dir + "/out/convergence.csv");
+  const std::string csv = read_file(dir + "/out/convergence.csv");
   EXPECT_EQ(csv.rfind("experiment,mesh,method,setting,x,seed,metric,value\n", 0), 0u);
   EXPECT_NE(csv.find(",max_error,"), std::string::npos);
   EXPECT_NE(csv.find(",iterations_to_5pct,"), std::string::npos);
-  const Json meta = Json::parse(slurp(dir + "/out/convergence.json"));
+  const Json meta = Json::parse(read_file(dir + "/out/convergence.json"));
   EXPECT_EQ(meta["units_missing"], 0);
   EXPECT_EQ(meta["inputs"]["meshes"][0]["sha256"].get<std::string>().size(), 64u);
   EXPECT_EQ(meta["settings"]["reference_samples"], 1000);
@@ -62,7 +54,7 @@ TEST(Experiments, ConvergenceWritesLongFormatAndResumes) {
   r = test::run_cli(args);
   ASSERT_EQ(r.exit_code, 0);
   EXPECT_NE(r.err.find("0 to compute"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(dir + "/out/convergence.csv"), csv);
+  EXPECT_EQ(read_file(dir + "/out/convergence.csv"), csv);
 }
 
 TEST(Experiments, ShardsMergeToTheUnshardedResult) {
@@ -73,13 +65,13 @@ TEST(Experiments, ShardsMergeToTheUnshardedResult) {
   ASSERT_EQ(test::run_cli("experiment convergence " + meshes + " --out '" + dir + "/whole'").exit_code, 0);
   ASSERT_EQ(test::run_cli("experiment convergence " + meshes + " --shard 1/2 --out '" + dir + "/s1'").exit_code, 0);
   ASSERT_EQ(test::run_cli("experiment convergence " + meshes + " --shard 2/2 --out '" + dir + "/s2'").exit_code, 0);
-  const Json partial = Json::parse(slurp(dir + "/s1/convergence.json"));
+  const Json partial = Json::parse(read_file(dir + "/s1/convergence.json"));
   EXPECT_EQ(partial["units_missing"], 1);
   auto r = test::run_cli("experiment convergence " + meshes + " --out '" + dir + "/merged' --merge '" + dir + "/s1' '" +
                          dir + "/s2'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string merged = without_timings(slurp(dir + "/merged/convergence.csv"));
-  EXPECT_TRUE(merged == without_timings(slurp(dir + "/whole/convergence.csv"))) << "merged shards differ";
+  const std::string merged = without_timings(read_file(dir + "/merged/convergence.csv"));
+  EXPECT_TRUE(merged == without_timings(read_file(dir + "/whole/convergence.csv"))) << "merged shards differ";
   EXPECT_GT(merged.size(), 1000u);
 }
 

@@ -60,7 +60,9 @@ TEST(MaxFlow, BackEndsAgreeOnRandomGraphs) {
       // The minimal source side is unique, so every back end finds the same cut.
       EXPECT_EQ(sides[0], sides[k]) << "trial " << trial << " back end " << k;
     }
-    if (n <= 14) EXPECT_EQ(flows[0], brute_force_min_cut(g, cap, s, t));
+    if (n <= 14) {
+      EXPECT_EQ(flows[0], brute_force_min_cut(g, cap, s, t));
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 #include "datasets/psb.h"
 #include "datasets/synthetic_shapes.h"
 #include "harness/evaluation.h"
+#include "tests/test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -93,14 +94,7 @@ TEST(Metrics, AveragesOverReferences) {
   EXPECT_THROW(human_consistency(mesh, {refs[0]}), InvalidArgumentError);
 }
 
-class PsbMetrics : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = psb_dir_from_environment();
-    if (dir_.empty()) GTEST_SKIP() << "PSB data not found: set RANDCUTS_DATA_DIR or RANDCUTS_PSB_DIR (scripts/prepare-data.sh)";
-  }
-  std::string dir_;
-};
+class PsbMetrics : public test::PsbTest {};
 
 // Expected values: tests/python/psb_metrics_reference.py data/off/N.off
 // N_0.seg N_1.seg N_10.seg, i.e. human 0 against humans 1 and 10.
@@ -117,7 +111,7 @@ TEST_F(PsbMetrics, MatchTheIndependentImplementation) {
       {85, 0.026391238214707124, 0.01557301258676732, 0.01557301258676732, 0.01557301258676732, 0.006477249827601188,
        0.02801336450625428, 0.019686854726851596, 0.02919809566922338, 0.020220781134739428},
   };
-  const PsbDataset ds = load_psb(dir_);
+  const PsbDataset ds = load_psb(psb_);
   for (const Case& c : cases) {
     const PsbModel* model = ds.find(c.id);
     ASSERT_NE(model, nullptr);
@@ -144,7 +138,7 @@ TEST_F(PsbMetrics, MatchTheIndependentImplementation) {
 }
 
 TEST_F(PsbMetrics, ReferenceRowsOrderAsTheBenchmarkReports) {
-  const PsbDataset ds = load_psb(dir_);
+  const PsbDataset ds = load_psb(psb_);
   const LoadedModel model = load_model(*ds.find(21));
   const ModelResult human = evaluate_reference(model, ReferenceRow::Human);
   const ModelResult none = evaluate_reference(model, ReferenceRow::None);

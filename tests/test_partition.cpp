@@ -48,7 +48,9 @@ TEST(PartitionFunction, DumbbellPeaksAtTheJunctions) {
       ++strong;
       EXPECT_TRUE(ring) << "strong edge at |z| = " << arc_abs_z(mesh, g, a);
     }
-    if (!ring) EXPECT_LT(r.value[a], 0.1 * peak);
+    if (!ring) {
+      EXPECT_LT(r.value[a], 0.1 * peak);
+    }
   }
   EXPECT_GE(strong, 32);  // at least one full ring of 32 edges
 }

@@ -232,7 +232,9 @@ TEST(SegmentationHelpers, MakeLabelsConnectedMergesStrayPieces) {
   EXPECT_TRUE(every_label_connected(g, labels));
   // The stray piece of label 0 (x in [4, 5)) joined a neighbour, not label 0's main piece.
   for (int u = 0; u < g.num_nodes(); ++u) {
-    if (g.node_centroid[u].x() > 4 && g.node_centroid[u].x() < 5) EXPECT_NE(labels[u], labels[0]);
+    if (g.node_centroid[u].x() > 4 && g.node_centroid[u].x() < 5) {
+      EXPECT_NE(labels[u], labels[0]);
+    }
   }
 }
 

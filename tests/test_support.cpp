@@ -2,13 +2,12 @@
 
 #include "algorithms/mesh_io.h"
 #include "algorithms/random.h"
+#include "datasets/psb.h"
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include <sys/wait.h>
 
@@ -56,6 +55,11 @@ DualGraph random_graph(int n, int extra_arcs, uint64_t seed) {
   return g;
 }
 
+void PsbTest::SetUp() {
+  psb_ = psb_dir_from_environment();
+  if (psb_.empty()) GTEST_SKIP() << "PSB data not found: set RANDCUTS_DATA_DIR or RANDCUTS_PSB_DIR (scripts/prepare-data.sh)";
+}
+
 CliResult run_cli(const std::string& args) {
   const char* cli = std::getenv("RANDCUTS_CLI");
   const std::string binary = cli ? cli : RANDCUTS_CLI;
@@ -65,14 +69,8 @@ CliResult run_cli(const std::string& args) {
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  r.out = slurp(out_path);
-  r.err = slurp(err_path);
+  r.out = read_file(out_path);
+  r.err = read_file(err_path);
   return r;
 }
 

@@ -4,6 +4,8 @@
 #include "algorithms/dual_graph.h"
 #include "algorithms/mesh.h"
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
 
@@ -28,5 +30,12 @@ struct CliResult {
 };
 // Runs the randcuts binary with `args` (a shell-quoted argument string).
 CliResult run_cli(const std::string& args);
+
+// Tests on the benchmark's development half: skipped, with a message, without it.
+class PsbTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  std::string psb_;  // the MeshsegBenchmark-1.0 folder
+};
 
 }  // namespace randcuts::test

@@ -59,9 +59,14 @@ def grid(panels, titles, columns, out_base, suptitle=None, footer=None, panel_in
             ax.set_title(title, fontsize=8)
     if suptitle:
         fig.suptitle(suptitle, fontsize=10)
+    finish(fig, out_base, footer, top=0.97 if suptitle else 1)
+
+
+def finish(fig, out_base, footer=None, bottom=0.02, top=1.0):
+    """Add the provenance footer, lay out between `bottom` and `top`, save."""
     if footer:
         fig.text(0.01, 0.005, footer, fontsize=5, color="0.4")
-    fig.tight_layout(rect=(0, 0.02, 1, 0.97 if suptitle else 1))
+    fig.tight_layout(rect=(0, bottom, 1, top))
     save(fig, out_base)
 
 
