@@ -1,18 +1,35 @@
 cmake_minimum_required(VERSION 3.22)
-project(randcuts VERSION 0.1.0 DESCRIPTION "Randomized cuts for 3D mesh analysis" LANGUAGES CXX)
+project(randcuts VERSION 0.2.0 DESCRIPTION "Randomized cuts for 3D mesh analysis" LANGUAGES CXX)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Built on its own, or inside a parent project (add_subdirectory / FetchContent):
+# tests and benchmarks are on only for the top-level build, and nothing here
+# assumes CMAKE_SOURCE_DIR is this folder.
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(RANDCUTS_TOP_LEVEL ON)
+else()
+  set(RANDCUTS_TOP_LEVEL OFF)
+endif()
+
+if(RANDCUTS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(RANDCUTS_TOP_LEVEL)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+endif()
 
-option(RANDCUTS_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(RANDCUTS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(RANDCUTS_BUILD_TESTS "Build the GoogleTest suite" ${RANDCUTS_TOP_LEVEL})
+option(RANDCUTS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${RANDCUTS_TOP_LEVEL})
+option(RANDCUTS_BUILD_CLI "Build the randcuts program" ON)
 option(RANDCUTS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RANDCUTS_INSTALL "Generate install rules (program, libraries, headers, CMake package)" ON)
+
+include(GNUInstallDirs)
 
 # All dependencies are Debian 12 packages (see README, "Dependencies").
 find_package(Threads REQUIRED)
@@ -20,33 +37,67 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(OpenMesh REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+if(RANDCUTS_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O2)
 endif()
+# Calls inside the shared library stay direct (no interposition through the PLT).
+add_compile_options(-fno-semantic-interposition)
 if(RANDCUTS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Where the installed program finds its resources (embedded meshes, table scripts).
+set(RANDCUTS_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/randcuts)
+if(IS_ABSOLUTE "${CMAKE_INSTALL_DATADIR}")
+  set(RANDCUTS_INSTALL_FULL_DATADIR ${CMAKE_INSTALL_DATADIR}/randcuts)
+else()
+  set(RANDCUTS_INSTALL_FULL_DATADIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/randcuts)
+endif()
+
 # Git revision for run metadata, refreshed at every build (written only when it changes).
-set(RANDCUTS_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+set(RANDCUTS_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
 add_custom_target(randcuts_revision
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${RANDCUTS_GENERATED_DIR}/randcuts_revision.h
-          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/write_revision.cmake
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${RANDCUTS_GENERATED_DIR}/randcuts_revision.h
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_revision.cmake
   BYPRODUCTS ${RANDCUTS_GENERATED_DIR}/randcuts_revision.h
   COMMENT "Recording git revision")
 
+# Each folder builds an OBJECT library; together they are one shared library,
+# librandcuts.so (target randcuts_library, exported as randcuts::randcuts), so
+# the program, plugins and the Python module share one copy of every type.
 add_subdirectory(algorithms)
 add_subdirectory(baselines)
 add_subdirectory(datasets)
+
+add_library(randcuts_library SHARED)
+add_library(randcuts::randcuts ALIAS randcuts_library)
+set_target_properties(randcuts_library PROPERTIES OUTPUT_NAME randcuts EXPORT_NAME randcuts
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_link_libraries(randcuts_library
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE randcuts_algorithms randcuts_adapters randcuts_baselines randcuts_datasets ${CMAKE_DL_LIBS})
+configure_file(cmake/randcuts.h.in ${PROJECT_BINARY_DIR}/include/randcuts/randcuts.h @ONLY)
+target_include_directories(randcuts_library PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/randcuts>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
 add_subdirectory(harness)
 
 if(RANDCUTS_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(RANDCUTS_INSTALL)
+  include(cmake/install.cmake)
 endif()

@@ -1,4 +1,4 @@
-add_library(randcuts_algorithms STATIC
+add_library(randcuts_algorithms OBJECT
   bk_max_flow.cpp
   dual_graph.cpp
   hierarchical_segmenter.cpp
@@ -6,23 +6,31 @@ add_library(randcuts_algorithms STATIC
   max_flow.cpp
   mesh.cpp
   mesh_io.cpp
+  metrics.cpp
   mincut_segmenter.cpp
   mixture_segmenter.cpp
   options.cpp
+  outputs.cpp
   parallel.cpp
   partition_function.cpp
+  pipeline.cpp
+  plugin.cpp
+  progress.cpp
+  provenance.cpp
+  registry.cpp
+  resources.cpp
   segmentation.cpp
   segmenter.cpp
   shortest_paths.cpp
 )
-target_include_directories(randcuts_algorithms PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(randcuts_algorithms PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
+add_dependencies(randcuts_algorithms randcuts_revision)
+target_include_directories(randcuts_algorithms PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${RANDCUTS_GENERATED_DIR})
+target_compile_definitions(randcuts_algorithms PRIVATE
+  RANDCUTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RANDCUTS_INSTALL_FULL_DATADIR="${RANDCUTS_INSTALL_FULL_DATADIR}")
+target_link_libraries(randcuts_algorithms PUBLIC Eigen3::Eigen Boost::headers Threads::Threads nlohmann_json::nlohmann_json)
 
 # Adapters to OpenMesh (decimation) and CGAL (closest-point queries): the only
 # files that see those libraries (CGAL also adds -frounding-math to its users).
-add_library(randcuts_adapters STATIC decimation.cpp surface_transfer.cpp)
+add_library(randcuts_adapters OBJECT decimation.cpp surface_transfer.cpp)
 target_link_libraries(randcuts_adapters PUBLIC randcuts_algorithms PRIVATE OpenMeshCore OpenMeshTools CGAL::CGAL)
-
-# The registry sees every method, built-in algorithms and baselines alike.
-add_library(randcuts_registry STATIC registry.cpp)
-target_link_libraries(randcuts_registry PUBLIC randcuts_algorithms randcuts_baselines)

@@ -39,6 +39,12 @@ class InvalidArgumentError : public Error {
   using Error::Error;
 };
 
+// A plugin could not be loaded or failed while registering its methods.
+class PluginError : public Error {
+ public:
+  using Error::Error;
+};
+
 // A long computation was stopped by the user (SIGINT/SIGTERM).
 class InterruptedError : public Error {
  public:

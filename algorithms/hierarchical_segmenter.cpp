@@ -202,7 +202,7 @@ MethodInfo hierarchical_method() {
   m.name = "hierarchical";
   m.description = "randomized hierarchical clustering on the area-weighted normalized cut (section 5.2)";
   m.options = HierarchicalOptions::specs();
-  m.create_segmenter = [](const OptionValues& v) -> std::unique_ptr<Segmenter> {
+  m.create_segmenter = [](const OptionValues& v, const Registry&) -> std::unique_ptr<Segmenter> {
     return std::make_unique<HierarchicalSegmenter>(HierarchicalOptions::from(v));
   };
   return m;

@@ -102,7 +102,7 @@ MethodInfo kmeans_method() {
   m.name = "kmeans";
   m.description = "randomized K-means: K random seed faces, geodesic assignment, seeds moved to segment centres (section 5.1)";
   m.options = KMeansOptions::specs();
-  m.create_segmenter = [](const OptionValues& v) -> std::unique_ptr<Segmenter> {
+  m.create_segmenter = [](const OptionValues& v, const Registry&) -> std::unique_ptr<Segmenter> {
     return std::make_unique<KMeansSegmenter>(KMeansOptions::from(v));
   };
   return m;

@@ -147,7 +147,7 @@ MethodInfo mincut_method() {
   m.name = "mincut";
   m.description = "randomized s-t min cut with distance penalty W(d) (paper section 5.3; default)";
   m.options = MinCutOptions::specs();
-  m.create_segmenter = [](const OptionValues& v) -> std::unique_ptr<Segmenter> {
+  m.create_segmenter = [](const OptionValues& v, const Registry&) -> std::unique_ptr<Segmenter> {
     return std::make_unique<MinCutSegmenter>(MinCutOptions::from(v));
   };
   return m;

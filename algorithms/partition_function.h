@@ -53,8 +53,6 @@ struct PartitionResult {
   double seconds = 0.0;               // wall time of the sampling
 };
 
-using SegmenterFactory = std::function<std::unique_ptr<Segmenter>()>;
-
 // Draws options.samples segmentations, sample i with Rng(derive_seed(seed, i)),
 // on options.threads workers (one Segmenter from `factory` each), and
 // accumulates them in index order, so the result is bit-identical for any

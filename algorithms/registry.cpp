@@ -3,7 +3,6 @@
 #include "algorithms/errors.h"
 #include "algorithms/mixture_segmenter.h"
 
-
 namespace randcuts {
 
 #define RANDCUTS_METHOD(function) MethodInfo function();
@@ -24,10 +23,20 @@ std::string MethodInfo::kinds() const {
 
 void Registry::add(MethodInfo info) {
   if (info.name.empty()) throw InvalidArgumentError("a method needs a name");
-  if (find(info.name)) throw InvalidArgumentError("method '" + info.name + "' is registered twice");
+  if (const MethodInfo* existing = find(info.name)) {
+    throw InvalidArgumentError("method '" + info.name + "' is already registered (" + existing->origin + ")");
+  }
   if (!info.create_segmenter && !info.edge_function && !info.segment && !info.face_field) {
     throw InvalidArgumentError("method '" + info.name + "' provides no segmenter, edge function, segmentation or field");
   }
+  for (size_t i = 0; i < info.options.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (info.options[i].name == info.options[j].name) {
+        throw InvalidArgumentError("method '" + info.name + "' declares option '" + info.options[i].name + "' twice");
+      }
+    }
+  }
+  if (info.origin.empty()) info.origin = "built-in";
   methods_.push_back(std::move(info));
 }
 
@@ -36,6 +45,12 @@ const MethodInfo* Registry::find(const std::string& name) const {
     if (m.name == name) return &m;
   }
   return nullptr;
+}
+
+std::vector<std::string> Registry::names() const {
+  std::vector<std::string> out;
+  for (const auto& m : methods_) out.push_back(m.name);
+  return out;
 }
 
 const MethodInfo& Registry::get(const std::string& name) const {
@@ -50,22 +65,53 @@ OptionValues Registry::resolve(const std::string& name, const std::map<std::stri
   return OptionValues(m.name, m.options, overrides);
 }
 
-std::unique_ptr<Segmenter> Registry::create_segmenter(const std::string& name, const OptionValues& values) const {
-  const MethodInfo& m = get(name);
-  if (!m.create_segmenter) {
-    throw InvalidArgumentError("method '" + name + "' is not a randomized segmenter (it provides: " + m.kinds() + ")");
-  }
-  return m.create_segmenter(values);
+OptionValues Registry::resolve_checked(const std::string& name,
+                                       const std::map<std::string, std::string>& overrides) const {
+  OptionValues values = resolve(name, overrides);
+  validate(values);
+  return values;
 }
 
-// The mixture needs the registry to build its members, so it is defined here.
+void Registry::validate(const OptionValues& values) const {
+  const MethodInfo& m = get(values.method());
+  if (m.validate) {
+    m.validate(values, *this);
+  } else if (m.create_segmenter) {
+    m.create_segmenter(values, *this);  // parses every option
+  }
+}
+
+std::unique_ptr<Segmenter> Registry::create_segmenter(const OptionValues& values) const {
+  const MethodInfo& m = get(values.method());
+  if (!m.create_segmenter) {
+    throw InvalidArgumentError("method '" + m.name + "' is not a randomized segmenter (it provides: " + m.kinds() + ")");
+  }
+  std::unique_ptr<Segmenter> s = m.create_segmenter(values, *this);
+  if (!s) throw InvalidArgumentError("method '" + m.name + "' returned no segmenter");
+  return s;
+}
+
+std::unique_ptr<Segmenter> Registry::create_segmenter(const std::string& name, const OptionValues& values) const {
+  if (values.method() != name) {
+    throw InvalidArgumentError("options of method '" + values.method() + "' given for method '" + name + "'");
+  }
+  return create_segmenter(values);
+}
+
+SegmenterFactory Registry::segmenter_factory(const OptionValues& values) const {
+  create_segmenter(values);  // fail here, not on a worker thread
+  return [this, values] { return create_segmenter(values); };
+}
+
+// The mixture builds its members from the registry it is used from, so
+// plugin methods can be members.
 MethodInfo mixture_method() {
   MethodInfo m;
   m.name = "mixture";
   m.description = "a random member segmenter per sample (randomized algorithm selection, sections 5 and 8)";
   m.options = {{"methods", "mincut,kmeans,hierarchical", "member segmenters (their default options)"},
                {"weights", "1,1,1", "relative probability of each member"}};
-  m.create_segmenter = [](const OptionValues& v) -> std::unique_ptr<Segmenter> {
+  m.create_segmenter = [](const OptionValues& v, const Registry& r) -> std::unique_ptr<Segmenter> {
     const std::vector<std::string> names = split_list(v.get_string("methods"));
     const std::vector<std::string> weights = split_list(v.get_string("weights"));
     if (names.size() != weights.size() || names.empty()) {
@@ -74,29 +120,31 @@ MethodInfo mixture_method() {
     auto mix = std::make_unique<MixtureSegmenter>();
     for (size_t i = 0; i < names.size(); ++i) {
       if (names[i] == "mixture") throw InvalidArgumentError("mixture: a mixture cannot contain itself");
-      const Registry& r = builtin_registry();
       double w = 0;
       try {
-        w = std::stod(weights[i]);
+        size_t used = 0;
+        w = std::stod(weights[i], &used);
+        if (used != weights[i].size()) throw std::invalid_argument("trailing characters");
       } catch (const std::exception&) {
         throw InvalidArgumentError("mixture: weight '" + weights[i] + "' is not a number");
       }
-      mix->add(w, r.create_segmenter(names[i], r.resolve(names[i], {})));
+      mix->add(w, r.create_segmenter(r.resolve(names[i], {})));
     }
     return mix;
   };
   return m;
 }
 
-const Registry& builtin_registry() {
-  static const Registry registry = [] {
-    Registry r;
+void register_builtin_methods(Registry& r) {
 #define RANDCUTS_METHOD(function) r.add(function());
 #include "algorithms/method_list.h"
 #undef RANDCUTS_METHOD
-    return r;
-  }();
-  return registry;
+}
+
+Registry builtin_registry() {
+  Registry r;
+  register_builtin_methods(r);
+  return r;
 }
 
 }  // namespace randcuts

@@ -5,6 +5,8 @@
 #include "algorithms/dual_graph.h"
 #include "algorithms/random.h"
 
+#include <functional>
+#include <memory>
 #include <vector>
 
 namespace randcuts {
@@ -31,6 +33,9 @@ class Segmenter {
   // Draw one segmentation. Must use only `rng` for randomness.
   virtual Segmentation sample(const DualGraph& graph, Rng& rng) = 0;
 };
+
+// Makes one segmenter per worker thread (see compute_partition_function).
+using SegmenterFactory = std::function<std::unique_ptr<Segmenter>()>;
 
 // Arcs whose two nodes have different labels (ascending arc ids).
 std::vector<int> cut_arcs(const DualGraph& graph, const std::vector<int>& labels);

@@ -1,5 +1,5 @@
 # Comparison methods of the paper (§6.5, §7.2), registered like the segmenters.
-add_library(randcuts_baselines STATIC
+add_library(randcuts_baselines OBJECT
   concavity.cpp
   shape_diameter.cpp
   spectral_embedding.cpp

@@ -60,7 +60,7 @@ MethodInfo typical_cuts_method() {
   m.name = "typical-cuts";
   m.description = "baseline: Typical Cuts, contraction with probability ~ cut cost, 500 segments (Gdalyahu et al. 2001)";
   m.options = TypicalCutsOptions::specs();
-  m.create_segmenter = [](const OptionValues& v) -> std::unique_ptr<Segmenter> {
+  m.create_segmenter = [](const OptionValues& v, const Registry&) -> std::unique_ptr<Segmenter> {
     return std::make_unique<TypicalCutsSegmenter>(TypicalCutsOptions::from(v));
   };
   return m;

@@ -1,40 +1,45 @@
-add_library(randcuts_harness STATIC
-  cli.cpp
-  cli_common.cpp
-  cmd_compare.cpp
-  cmd_eval.cpp
-  cmd_experiment.cpp
-  cmd_field.cpp
-  cmd_graph.cpp
-  cmd_info.cpp
-  cmd_list.cpp
-  cmd_partition.cpp
-  cmd_run.cpp
-  cmd_segment.cpp
-  cmd_transform.cpp
-  metrics.cpp
-  progress.cpp
-  outputs.cpp
-  evaluation.cpp
-  experiment_common.cpp
-  experiment_convergence.cpp
-  experiment_intra_class.cpp
-  experiment_noise.cpp
-  experiment_pose.cpp
-  experiment_randomization.cpp
-  experiment_tessellation.cpp
-  experiment_timing.cpp
-  experiments.cpp
-  provenance.cpp
-  reports_bridge.cpp
-  segment_pipeline.cpp
-)
-add_dependencies(randcuts_harness randcuts_revision)
-target_include_directories(randcuts_harness PUBLIC ${RANDCUTS_GENERATED_DIR})
-target_compile_definitions(randcuts_harness PRIVATE RANDCUTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(randcuts_harness PUBLIC randcuts_registry randcuts_adapters randcuts_datasets CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The harness: the CLI (cli/), benchmark evaluation (evaluation/), the §6
+# experiments (experiments/) and Google Benchmark programs (benchmarks/).
+# Evaluation, experiments and the CLI commands form librandcuts_harness.so
+# (randcuts::harness), so another program can serve its own registry with
+# run_cli(); the `randcuts` program is main() around it.
+if(NOT RANDCUTS_BUILD_CLI)
+  return()
+endif()
 
-add_executable(randcuts main.cpp)
+add_library(randcuts_harness SHARED
+  cli/cli.cpp
+  cli/cli_common.cpp
+  cli/cmd_compare.cpp
+  cli/cmd_eval.cpp
+  cli/cmd_experiment.cpp
+  cli/cmd_field.cpp
+  cli/cmd_graph.cpp
+  cli/cmd_info.cpp
+  cli/cmd_list.cpp
+  cli/cmd_partition.cpp
+  cli/cmd_run.cpp
+  cli/cmd_segment.cpp
+  cli/cmd_transform.cpp
+  evaluation/benchmark_run.cpp
+  evaluation/evaluation.cpp
+  evaluation/reports_bridge.cpp
+  experiments/common.cpp
+  experiments/convergence.cpp
+  experiments/experiments.cpp
+  experiments/intra_class.cpp
+  experiments/noise.cpp
+  experiments/pose.cpp
+  experiments/randomization.cpp
+  experiments/tessellation.cpp
+  experiments/timing.cpp
+)
+add_library(randcuts::harness ALIAS randcuts_harness)
+set_target_properties(randcuts_harness PROPERTIES EXPORT_NAME harness
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_link_libraries(randcuts_harness PUBLIC randcuts_library PRIVATE CLI11::CLI11)
+
+add_executable(randcuts cli/main.cpp)
 target_link_libraries(randcuts PRIVATE randcuts_harness)
 
 if(RANDCUTS_BUILD_BENCHMARKS)

@@ -68,7 +68,7 @@ MethodInfo geodesic_ball_method() {
   m.description = "example plugin: a random geodesic ball around a random face";
   m.options = {{"min_fraction", "0.1", "smallest area fraction of the ball"},
                {"max_fraction", "0.5", "largest area fraction of the ball"}};
-  m.create_segmenter = [](const OptionValues& v) -> std::unique_ptr<Segmenter> {
+  m.create_segmenter = [](const OptionValues& v, const Registry&) -> std::unique_ptr<Segmenter> {
     return std::make_unique<GeodesicBallSegmenter>(GeodesicBallOptions::from(v));
   };
   return m;

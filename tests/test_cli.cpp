@@ -1,7 +1,7 @@
 // The randcuts binary end to end: help, one-line errors, outputs, interruption.
 #include "algorithms/mesh_io.h"
 #include "datasets/synthetic_shapes.h"
-#include "harness/provenance.h"
+#include "algorithms/provenance.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>

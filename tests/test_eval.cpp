@@ -1,7 +1,7 @@
 // `randcuts eval` on a few small models of the development half (skipped
 // without the data): outputs, reference rows, resumption, --jobs invariance.
 #include "datasets/psb.h"
-#include "harness/provenance.h"
+#include "algorithms/provenance.h"
 #include "tests/test_support.h"
 
 #include "algorithms/mesh_io.h"

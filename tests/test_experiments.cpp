@@ -1,7 +1,7 @@
 // The experiment harness: outputs, resumption, shards, and the measures.
-#include "harness/experiments.h"
+#include "harness/experiments/experiments.h"
 
-#include "harness/experiment_common.h"
+#include "harness/experiments/common.h"
 
 #include "algorithms/mesh_io.h"
 #include "datasets/synthetic_shapes.h"

@@ -1,12 +1,12 @@
 // Benchmark metrics: hand-computed cases, and values on real PSB models that
 // the independent implementation tests/python/psb_metrics_reference.py gave.
-#include "harness/metrics.h"
+#include "algorithms/metrics.h"
 
 #include "algorithms/errors.h"
 #include "algorithms/mesh_io.h"
 #include "datasets/psb.h"
 #include "datasets/synthetic_shapes.h"
-#include "harness/evaluation.h"
+#include "harness/evaluation/evaluation.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>

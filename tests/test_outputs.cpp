@@ -1,11 +1,11 @@
 // File formats shared by all commands, and provenance helpers.
-#include "harness/outputs.h"
+#include "algorithms/outputs.h"
 
 #include "algorithms/errors.h"
 #include "algorithms/options.h"
 #include "datasets/psb.h"
 #include "datasets/synthetic_shapes.h"
-#include "harness/provenance.h"
+#include "algorithms/provenance.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>

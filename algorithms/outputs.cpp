@@ -1,0 +1,157 @@
+#include "algorithms/outputs.h"
+
+#include "algorithms/errors.h"
+#include "algorithms/options.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <unordered_map>
+
+namespace randcuts {
+
+std::string partition_csv(const DualGraph& graph, const std::vector<double>& values) {
+  std::vector<int> order(graph.num_arcs());
+  for (int a = 0; a < graph.num_arcs(); ++a) order[a] = a;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return graph.arc_vertices[a] < graph.arc_vertices[b]; });
+  std::string out = "v0,v1,value\n";
+  out.reserve(out.size() + order.size() * 24);
+  for (int a : order) {
+    out += std::to_string(graph.arc_vertices[a][0]);
+    out += ',';
+    out += std::to_string(graph.arc_vertices[a][1]);
+    out += ',';
+    out += format_double(values[a]);
+    out += '\n';
+  }
+  return out;
+}
+
+void write_partition_csv(const std::string& path, const DualGraph& graph, const std::vector<double>& values) {
+  write_file_atomic(path, partition_csv(graph, values));
+}
+
+std::vector<double> read_partition_csv(const std::string& path, const DualGraph& graph) {
+  const std::string text = read_file(path);
+  std::unordered_map<uint64_t, int> arc_of;
+  arc_of.reserve(graph.num_arcs() * 2);
+  for (int a = 0; a < graph.num_arcs(); ++a) {
+    arc_of[(uint64_t(uint32_t(graph.arc_vertices[a][0])) << 32) | uint32_t(graph.arc_vertices[a][1])] = a;
+  }
+  std::vector<double> values(graph.num_arcs(), 0.0);
+  size_t pos = 0;
+  int line = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view row(text.data() + pos, end - pos);
+    pos = end + 1;
+    ++line;
+    if (!row.empty() && row.back() == '\r') row.remove_suffix(1);
+    if (line == 1) {
+      if (row != "v0,v1,value") throw FormatError(path + ":1: expected the header 'v0,v1,value'");
+      continue;
+    }
+    if (row.empty()) continue;
+    long long v0 = 0, v1 = 0;
+    double value = 0;
+    const char* p = row.data();
+    const char* e = row.data() + row.size();
+    auto r0 = std::from_chars(p, e, v0);
+    bool ok = r0.ec == std::errc() && r0.ptr < e && *r0.ptr == ',';
+    std::from_chars_result r1{}, r2{};
+    if (ok) {
+      r1 = std::from_chars(r0.ptr + 1, e, v1);
+      ok = r1.ec == std::errc() && r1.ptr < e && *r1.ptr == ',';
+    }
+    if (ok) {
+      r2 = std::from_chars(r1.ptr + 1, e, value);
+      ok = r2.ec == std::errc() && r2.ptr == e && std::isfinite(value);
+    }
+    if (!ok) throw FormatError(path + ":" + std::to_string(line) + ": expected 'v0,v1,value'");
+    const auto it = arc_of.find((uint64_t(uint32_t(std::min(v0, v1))) << 32) | uint32_t(std::max(v0, v1)));
+    if (it == arc_of.end()) {
+      throw FormatError(path + ":" + std::to_string(line) + ": edge (" + std::to_string(v0) + ", " +
+                        std::to_string(v1) + ") is not an interior edge of the mesh");
+    }
+    values[it->second] = value;
+  }
+  return values;
+}
+
+void write_convergence_csv(const std::string& path, const std::vector<ConvergencePoint>& curve) {
+  std::string out = "iteration,max_change,rms_change\n";
+  for (const auto& p : curve) {
+    out += std::to_string(p.iteration) + "," + format_double(p.max_change) + "," + format_double(p.rms_change) + "\n";
+  }
+  write_file_atomic(path, out);
+}
+
+Json cuts_json(const DualGraph& graph, const std::vector<ConsistentCut>& cuts) {
+  Json list = Json::array();
+  int rank = 1;
+  for (const auto& c : cuts) {
+    Json edges = Json::array();
+    for (int a : c.arcs) edges.push_back({graph.arc_vertices[a][0], graph.arc_vertices[a][1]});
+    list.push_back({{"rank", rank++},
+                    {"consistency", c.consistency},
+                    {"multiplicity", c.multiplicity},
+                    {"first_sample", c.first_sample},
+                    {"score", c.score},
+                    {"segments", c.num_segments},
+                    {"length", c.length},
+                    {"num_edges", c.arcs.size()},
+                    {"edges", edges}});
+  }
+  return list;
+}
+
+VertexColors partition_vertex_colors(const TriangleMesh& mesh, const DualGraph& graph, const std::vector<double>& values) {
+  std::vector<double> v(mesh.num_vertices(), 0.0);
+  for (int a = 0; a < graph.num_arcs(); ++a) {
+    for (int k = 0; k < 2; ++k) v[graph.arc_vertices[a][k]] = std::max(v[graph.arc_vertices[a][k]], values[a]);
+  }
+  VertexColors colors(mesh.num_vertices());
+  for (int i = 0; i < mesh.num_vertices(); ++i) {
+    const auto g = static_cast<unsigned char>(std::lround(220.0 * (1.0 - std::clamp(v[i], 0.0, 1.0))));
+    colors[i] = {g, g, g};
+  }
+  return colors;
+}
+
+FaceColors segmentation_face_colors(const std::vector<int>& face_labels) {
+  FaceColors colors(face_labels.size());
+  for (size_t f = 0; f < face_labels.size(); ++f) {
+    const int l = std::max(face_labels[f], 0);
+    const double h = std::fmod(0.13 + 0.618033988749895 * l, 1.0) * 6.0;
+    const double s = 0.55 + 0.25 * ((l / 7) % 2), val = 0.92 - 0.2 * ((l / 3) % 2);
+    const int i = static_cast<int>(h);
+    const double fr = h - i, p = val * (1 - s), q = val * (1 - s * fr), t = val * (1 - s * (1 - fr));
+    double r = val, g = t, b = p;
+    switch (i % 6) {
+      case 0: r = val; g = t; b = p; break;
+      case 1: r = q; g = val; b = p; break;
+      case 2: r = p; g = val; b = t; break;
+      case 3: r = p; g = q; b = val; break;
+      case 4: r = t; g = p; b = val; break;
+      case 5: r = val; g = p; b = q; break;
+    }
+    colors[f] = {static_cast<unsigned char>(std::lround(255 * r)), static_cast<unsigned char>(std::lround(255 * g)),
+                 static_cast<unsigned char>(std::lround(255 * b))};
+  }
+  return colors;
+}
+
+std::string dual_graph_csv(const DualGraph& graph) {
+  std::string out = "v0,v1,face0,face1,length,dihedral,weight,cut_cost,traversal_cost\n";
+  for (int a = 0; a < graph.num_arcs(); ++a) {
+    out += std::to_string(graph.arc_vertices[a][0]) + "," + std::to_string(graph.arc_vertices[a][1]) + "," +
+           std::to_string(graph.node_face[graph.arc_nodes[a][0]]) + "," +
+           std::to_string(graph.node_face[graph.arc_nodes[a][1]]) + "," + format_double(graph.edge_length[a]) + "," +
+           format_double(graph.dihedral_angle[a]) + "," + format_double(graph.concavity_weight[a]) + "," +
+           format_double(graph.cut_cost[a]) + "," + format_double(graph.traversal_cost[a]) + "\n";
+  }
+  return out;
+}
+
+}  // namespace randcuts

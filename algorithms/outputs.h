@@ -1,0 +1,40 @@
+// The file formats every command shares (documented in README "Output formats").
+#pragma once
+
+#include "algorithms/dual_graph.h"
+#include "algorithms/mesh_io.h"
+#include "algorithms/partition_function.h"
+#include "algorithms/provenance.h"
+
+#include <string>
+#include <vector>
+
+namespace randcuts {
+
+// Partition function CSV: header "v0,v1,value", one row per interior edge
+// (dual-graph arc) in ascending (v0, v1) order, v0 < v1 zero-based input
+// vertex indices, value in [0, 1] printed as the shortest exact decimal.
+std::string partition_csv(const DualGraph& graph, const std::vector<double>& values);
+void write_partition_csv(const std::string& path, const DualGraph& graph, const std::vector<double>& values);
+// Reads such a CSV back as one value per arc of `graph`; throws FormatError
+// on a malformed row or an edge that is not an arc of the graph.
+std::vector<double> read_partition_csv(const std::string& path, const DualGraph& graph);
+
+// Convergence CSV: "iteration,max_change,rms_change".
+void write_convergence_csv(const std::string& path, const std::vector<ConvergencePoint>& curve);
+
+// Most consistent cuts as JSON: rank, consistency, multiplicity, edges [[v0, v1], ...].
+Json cuts_json(const DualGraph& graph, const std::vector<ConsistentCut>& cuts);
+
+// Per-vertex colour for MeshLab: a vertex takes the largest partition-function
+// value of its edges; 0 -> light grey (220), 1 -> black.
+VertexColors partition_vertex_colors(const TriangleMesh& mesh, const DualGraph& graph,
+                                     const std::vector<double>& values);
+// Distinct colours per segment label (golden-ratio hue steps).
+FaceColors segmentation_face_colors(const std::vector<int>& face_labels);
+
+// The arcs of the dual graph as CSV (per-arc geometry of paper §4 step 1):
+// v0,v1,face0,face1,length,dihedral,weight,cut_cost,traversal_cost.
+std::string dual_graph_csv(const DualGraph& graph);
+
+}  // namespace randcuts

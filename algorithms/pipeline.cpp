@@ -1,0 +1,119 @@
+#include "algorithms/pipeline.h"
+
+
+#include "algorithms/decimation.h"
+#include "algorithms/errors.h"
+#include "algorithms/surface_transfer.h"
+#include "algorithms/progress.h"
+
+namespace randcuts {
+
+PartitionResult partition_function_of(const MeshContext& ctx, const Registry& registry, const OptionValues& values,
+                                      const PartitionOptions& options, const std::atomic<bool>* stop) {
+  const MethodInfo& m = registry.get(values.method());
+  if (m.create_segmenter) {
+    return compute_partition_function(ctx.graph, registry.segmenter_factory(values), options, stop);
+  }
+  if (m.edge_function) {
+    const auto t0 = Clock::now();
+    PartitionResult r;
+    r.value = m.edge_function(ctx, values);
+    if (static_cast<int>(r.value.size()) != ctx.graph.num_arcs()) {
+      throw InvalidArgumentError("method '" + m.name + "' returned " + std::to_string(r.value.size()) +
+                                 " edge values for " + std::to_string(ctx.graph.num_arcs()) + " arcs");
+    }
+    r.samples_requested = r.samples_completed = 0;
+    r.threads = 1;
+    r.seconds = seconds_since(t0);
+    return r;
+  }
+  throw InvalidArgumentError("method '" + m.name + "' has no partition function (it provides: " + m.kinds() + ")");
+}
+
+SegmentPipelineResult segment_mesh(const TriangleMesh& mesh, const DualGraph& graph, const Registry& registry,
+                                   const OptionValues& method, const SegmentPipelineOptions& options,
+                                   const std::atomic<bool>* stop) {
+  const MethodInfo& info = registry.get(method.method());
+  if (!info.create_segmenter && !info.segment) {
+    throw InvalidArgumentError("method '" + info.name + "' cannot segment (it provides: " + info.kinds() + ")");
+  }
+  SegmentPipelineResult r;
+  auto t = Clock::now();
+  TriangleMesh working_mesh;
+  const bool decimate_first = options.max_faces > 0 && mesh.num_faces() > options.max_faces;
+  if (decimate_first) {
+    DecimationOptions d;
+    d.target_faces = options.max_faces;
+    working_mesh = decimate(mesh, d).mesh;
+  }
+  r.decimated = decimate_first;
+  const TriangleMesh& work = decimate_first ? working_mesh : mesh;
+  r.working_faces = work.num_faces();
+  const DualGraph work_graph_storage = decimate_first ? build_dual_graph(work, options.graph) : DualGraph{};
+  const DualGraph& work_graph = decimate_first ? work_graph_storage : graph;
+  r.seconds_decimation = seconds_since(t);
+
+  t = Clock::now();
+  std::vector<int> node_labels;
+  if (info.segment && !info.create_segmenter) {
+    node_labels = info.segment(MeshContext{work, work_graph}, options.num_segments, method);
+  } else {
+    HierarchicalSegmentationOptions h;
+    h.num_segments = options.num_segments;
+    h.max_segments = options.max_segments;
+    h.sampling = options.sampling;
+    h.auto_rule = options.auto_rule;
+    r.hierarchy = segment_by_partition_function(
+        work_graph, registry.segmenter_factory(method), h, stop);
+    r.interrupted = r.hierarchy.interrupted;
+    node_labels = r.hierarchy.labels;
+  }
+  r.seconds_segmentation = seconds_since(t);
+
+  t = Clock::now();
+  std::vector<int> work_face_labels = labels_per_face(work_graph, node_labels);
+  if (decimate_first) {
+    r.face_labels = transfer_face_labels(work, work_face_labels, mesh);
+  } else {
+    r.face_labels = std::move(work_face_labels);
+  }
+  // One connected region per label, on the input mesh's own dual graph.
+  std::vector<int> input_node_labels(graph.num_nodes());
+  for (int u = 0; u < graph.num_nodes(); ++u) input_node_labels[u] = r.face_labels[graph.node_face[u]];
+  compact_labels(input_node_labels);
+  r.num_segments = make_labels_connected(graph, input_node_labels);
+  r.face_labels = labels_per_face(graph, input_node_labels);
+  r.seconds_transfer = seconds_since(t);
+  return r;
+}
+
+Json segment_pipeline_json(const SegmentPipelineOptions& o, const SegmentPipelineResult& r) {
+  Json splits = Json::array();
+  for (const auto& s : r.hierarchy.splits) {
+    splits.push_back({{"step", s.step},
+                      {"segment_faces", s.segment_nodes},
+                      {"children", s.children},
+                      {"consistency", s.consistency},
+                      {"multiplicity", s.multiplicity},
+                      {"delta_cost", s.delta_cost},
+                      {"cost_after", s.cost_after}});
+  }
+  return {{"requested_segments", o.num_segments == 0 ? Json("auto") : Json(o.num_segments)},
+          {"max_segments", o.max_segments},
+          {"auto_rule", {{"cost_growth", o.auto_rule.cost_growth}}},
+          {"segments", r.num_segments},
+          {"max_faces", o.max_faces},
+          {"decimated", r.decimated},
+          {"working_faces", r.working_faces},
+          {"labels_mapped_to_input", r.decimated ? "closest face of the decimated mesh to each input face centroid, "
+                                                   "then one connected region per label"
+                                                 : "identity"},
+          {"partition_functions", r.hierarchy.partition_functions},
+          {"interrupted", r.interrupted},
+          {"splits", splits},
+          {"timings_seconds", {{"decimation", r.seconds_decimation},
+                               {"segmentation", r.seconds_segmentation},
+                               {"transfer", r.seconds_transfer}}}};
+}
+
+}  // namespace randcuts

@@ -1,0 +1,45 @@
+// Provenance of every result the harness writes: project revision, command
+// line, input hashes, host.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace randcuts {
+
+class Registry;
+class OptionValues;
+
+using Json = nlohmann::ordered_json;
+
+std::string git_revision();   // recorded at build time ("unknown" outside git)
+std::string version_string(); // project version
+std::string utc_timestamp();  // "2026-12-13T05:00:00Z"
+
+std::string sha256_hex(const std::string& data);
+std::string sha256_file(const std::string& path);  // throws IoError
+
+// {"tool", "version", "git_revision", "command_line", "started_utc", "host"}
+Json provenance_json(const std::vector<std::string>& command_line);
+// The same plus "plugins": [{"path", "sha256", "methods"}] when `registry` loaded any.
+Json provenance_json(const std::vector<std::string>& command_line, const Registry& registry);
+
+// {"name": method, "options": {key: value, ...}} (every option, defaults resolved).
+Json method_json(const OptionValues& values);
+
+// Writes `content` to `path` through a temporary file and a rename, so a
+// crash or interruption never leaves a half-written file behind.
+void write_file_atomic(const std::string& path, const std::string& content);
+void write_json_file(const std::string& path, const Json& json);
+
+// True when `path` holds a JSON object whose string `field` equals `value`
+// (how resumable commands recognise a finished result); false when the file
+// is missing, unreadable or different.
+bool json_file_has(const std::string& path, const std::string& field, const std::string& value);
+
+// Creates the parent directory of `path` if needed.
+void ensure_parent_directory(const std::string& path);
+
+}  // namespace randcuts

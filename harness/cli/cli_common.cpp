@@ -1,0 +1,116 @@
+#include "harness/cli/cli_common.h"
+
+#include "algorithms/errors.h"
+#include "algorithms/mesh_io.h"
+#include "algorithms/parallel.h"
+#include "algorithms/progress.h"
+
+#include <iostream>
+
+namespace randcuts {
+
+LoadedMesh load_mesh(const std::string& path, const DualGraphOptions& options) {
+  LoadedMesh out;
+  out.path = path;
+  auto t0 = Clock::now();
+  const std::string buffer = read_file(path);
+  out.sha256 = sha256_hex(buffer);
+  out.mesh = read_mesh_from_buffer(buffer, format_from_extension(path), path);
+  out.read_seconds = seconds_since(t0);
+  t0 = Clock::now();
+  out.graph = build_dual_graph(out.mesh, options, &out.summary);
+  out.graph_seconds = seconds_since(t0);
+  return out;
+}
+
+Json mesh_json(const LoadedMesh& m) {
+  const MeshSummary& s = m.summary;
+  return {{"path", m.path},
+          {"sha256", m.sha256},
+          {"vertices", s.vertices},
+          {"faces", s.faces},
+          {"input_polygons", s.input_polygons},
+          {"edges", s.edges},
+          {"interior_edges", s.interior_edges},
+          {"boundary_edges", s.boundary_edges},
+          {"non_manifold_edges", s.non_manifold_edges},
+          {"inconsistently_oriented_edges", s.inconsistently_oriented_edges},
+          {"components", s.components},
+          {"degenerate_faces", s.degenerate_faces},
+          {"duplicate_faces", s.duplicate_faces},
+          {"unreferenced_vertices", s.unreferenced_vertices},
+          {"surface_area", s.surface_area},
+          {"dual_graph",
+           {{"nodes", m.graph.num_nodes()},
+            {"arcs", m.graph.num_arcs()},
+            {"components", m.graph.num_components},
+            {"alpha", m.graph.options.alpha},
+            {"min_concavity_weight", m.graph.options.min_concavity_weight}}}};
+}
+
+DualGraphOptions GraphArgs::options() const {
+  DualGraphOptions o;
+  o.alpha = alpha;
+  return o;
+}
+
+void add_graph_options(CLI::App& cmd, GraphArgs& args) {
+  cmd.add_option("--alpha", args.alpha, "concavity exponent of w(theta) = min((theta/pi)^alpha, 1)")
+      ->capture_default_str();
+}
+
+OptionValues MethodArgs::resolve(const Registry& registry) const {
+  return registry.resolve(method, parse_assignments(sets));
+}
+
+void add_method_options(CLI::App& cmd, MethodArgs& args, const std::string& default_method) {
+  args.method = default_method;
+  cmd.add_option("-m,--method", args.method, "method name (see `randcuts list`)")->capture_default_str();
+  cmd.add_option("--set", args.sets, "method option key=value (repeatable; see `randcuts list`)")
+      ->allow_extra_args(false);
+}
+
+
+PartitionOptions SamplingArgs::options() const {
+  if (iterations < 1) throw InvalidArgumentError("--iterations must be at least 1");
+  if (threads < 0) throw InvalidArgumentError("--threads must be >= 0");
+  PartitionOptions o;
+  o.samples = iterations;
+  o.seed = seed;
+  o.threads = threads;
+  o.weighting = parse_sample_weighting(weighting);
+  return o;
+}
+
+void add_sampling_options(CLI::App& cmd, SamplingArgs& args) {
+  cmd.add_option("-n,--iterations", args.iterations, "number of sampled segmentations")->capture_default_str();
+  cmd.add_option("--seed", args.seed, "random seed (sample i uses a generator derived from (seed, i))")
+      ->capture_default_str();
+  cmd.add_option("--threads", args.threads, "worker threads (0 = all cores); results do not depend on it")
+      ->capture_default_str();
+  cmd.add_option("--weighting", args.weighting, "sample weights: uniform | score (1/normalized cut)")
+      ->capture_default_str();
+}
+
+Json sampling_json(const PartitionOptions& o, const PartitionResult& r) {
+  return {{"seed", o.seed},
+          {"samples_requested", r.samples_requested},
+          {"samples_completed", r.samples_completed},
+          {"interrupted", r.interrupted},
+          {"threads", r.threads},
+          {"weighting", to_string(o.weighting)}};
+}
+
+void print_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  for (const auto& [what, path] : outputs) std::cout << what << ": " << path << "\n";
+}
+
+int finish_status(bool interrupted) {
+  if (interrupted) {
+    std::cerr << "randcuts: interrupted; finished work was saved\n";
+    return 130;
+  }
+  return 0;
+}
+
+}  // namespace randcuts

@@ -1,0 +1,58 @@
+// `randcuts eval`: a method over every model of a PSB folder, with the
+// benchmark's reference rows (harness/evaluation/benchmark_run.h).
+#include "algorithms/parallel.h"
+#include "harness/cli/cli.h"
+#include "harness/cli/cli_common.h"
+#include "harness/cli/cli_state.h"
+#include "harness/evaluation/benchmark_run.h"
+
+namespace randcuts {
+
+void add_eval_command(CLI::App& app, Registry& registry) {
+  struct Args {
+    std::string psb, out, label, counts = "by-model", models, references = "human,none,every";
+    int limit = 0, jobs = 0;
+    bool references_only = false;
+    MethodArgs method;
+    SamplingArgs sampling;
+    SegmentationArgs segmentation;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("eval", "evaluate a method on a Princeton Segmentation Benchmark folder");
+  cmd->add_option("psb", a->psb, "benchmark folder (MeshsegBenchmark-1.0 layout)")->required();
+  cmd->add_option("--out", a->out, "output folder (results are resumed from it)")->required();
+  add_method_options(*cmd, a->method);
+  cmd->add_option("--label", a->label, "row name for the method (default: the method name)");
+  add_sampling_options(*cmd, a->sampling);
+  add_segmentation_options(*cmd, a->segmentation);
+  cmd->add_option("--counts", a->counts, "segment counts: by-model, by-category, by-dataset, auto or a number")
+      ->capture_default_str();
+  cmd->add_option("--models", a->models, "model ids to evaluate, e.g. 1,2,21-30 (default: all)");
+  cmd->add_option("--limit", a->limit, "evaluate only the first N selected models");
+  cmd->add_option("--references", a->references, "reference rows: any of human,none,every, or 'off'")
+      ->capture_default_str();
+  cmd->add_flag("--references-only", a->references_only, "compute only the reference rows");
+  cmd->add_option("--jobs", a->jobs, "models evaluated in parallel (0 = all cores); results do not depend on it")
+      ->capture_default_str();
+  cmd->callback([a, &registry] {
+    BenchmarkRunOptions o;
+    o.psb = a->psb;
+    o.out = a->out;
+    o.method = a->method.resolve(registry);
+    o.label = a->label;
+    o.sampling = a->sampling.options();
+    o.segmentation = a->segmentation.options(o.sampling, DualGraphOptions{});
+    o.counts = a->counts;
+    o.models = parse_model_list(a->models);
+    o.limit = a->limit;
+    o.references = parse_reference_rows(a->references);
+    o.references_only = a->references_only;
+    o.jobs = a->jobs;
+    o.command_line = command_line();
+    const BenchmarkRunResult r = run_benchmark(registry, o, &interrupt_flag());
+    print_outputs(r.outputs);
+    command_exit_code() = finish_status(r.interrupted);
+  });
+}
+
+}  // namespace randcuts

@@ -1,0 +1,51 @@
+// `randcuts field`: a method's per-face field (e.g. the Shape Diameter Function).
+#include "algorithms/errors.h"
+#include "algorithms/mesh_io.h"
+#include "algorithms/options.h"
+#include "harness/cli/cli.h"
+#include "harness/cli/cli_common.h"
+
+#include <iostream>
+
+namespace randcuts {
+
+void add_field_command(CLI::App& app, Registry& registry) {
+  struct Args {
+    std::string mesh, csv, json;
+    MethodArgs method;
+    GraphArgs graph;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("field", "write a method's per-face field, e.g. -m sdf (CSV face,value)");
+  cmd->add_option("mesh", a->mesh, "mesh file")->required();
+  add_method_options(*cmd, a->method, "sdf");
+  add_graph_options(*cmd, a->graph);
+  cmd->add_option("-o,--output", a->csv, "CSV with header face,value: one row per input face")->required();
+  cmd->add_option("--json", a->json, "write run metadata JSON");
+  cmd->callback([a, &registry] {
+    const OptionValues values = a->method.resolve(registry);
+    const MethodInfo& info = registry.get(values.method());
+    if (!info.face_field) {
+      throw InvalidArgumentError("method '" + info.name + "' has no per-face field (it provides: " + info.kinds() + ")");
+    }
+    const LoadedMesh m = load_mesh(a->mesh, a->graph.options());
+    const std::vector<double> field = info.face_field(MeshContext{m.mesh, m.graph}, values);
+    std::string out = "face,value\n";
+    for (int f = 0; f < m.mesh.num_faces(); ++f) {
+      out += std::to_string(f) + "," + format_double(field[m.graph.node_of_face[f]]) + "\n";
+    }
+    write_file_atomic(a->csv, out);
+    std::vector<std::pair<std::string, std::string>> outputs = {{"per-face field", a->csv}};
+    if (!a->json.empty()) {
+      Json j = provenance_json(command_line(), registry);
+      j["command"] = "field";
+      j["input"] = mesh_json(m);
+      j["method"] = method_json(values);
+      write_json_file(a->json, j);
+      outputs.emplace_back("run metadata", a->json);
+    }
+    print_outputs(outputs);
+  });
+}
+
+}  // namespace randcuts

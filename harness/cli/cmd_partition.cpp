@@ -1,0 +1,134 @@
+#include "algorithms/errors.h"
+#include "algorithms/parallel.h"
+#include "algorithms/mesh_io.h"
+#include "harness/cli/cli.h"
+#include "harness/cli/cli_common.h"
+#include "harness/cli/cli_state.h"
+#include "algorithms/outputs.h"
+
+#include "datasets/psb.h"
+#include "algorithms/progress.h"
+
+#include <cstdio>
+#include <iostream>
+
+namespace randcuts {
+
+namespace {
+
+struct PartitionArgs {
+  std::string mesh;
+  GraphArgs graph;
+  MethodArgs method;
+  SamplingArgs sampling;
+  std::string csv, json, ply, convergence;
+  int top = 10;
+  std::string cuts_json_path;
+  int save_samples = 0;
+  std::string samples_dir;
+};
+
+void add_common(CLI::App& cmd, PartitionArgs& a) {
+  cmd.add_option("mesh", a.mesh, "mesh file (.off, .obj, .ply, .stl)")->required();
+  add_method_options(cmd, a.method);
+  add_sampling_options(cmd, a.sampling);
+  add_graph_options(cmd, a.graph);
+  cmd.add_option("--ply", a.ply, "write a PLY with per-vertex colours from the partition function (MeshLab)");
+  cmd.add_option("--convergence", a.convergence,
+                 "write iteration,max_change,rms_change of the running estimate against the final one");
+  cmd.add_option("--save-samples", a.save_samples, "write the first N sampled segmentations as .seg files");
+  cmd.add_option("--samples-dir", a.samples_dir, "folder for --save-samples (sample_0000.seg, ...)");
+}
+
+void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
+  const auto t0 = Clock::now();
+  const OptionValues values = a.method.resolve(registry);
+  PartitionOptions options = a.sampling.options();
+  options.track_convergence = !a.convergence.empty();
+  const LoadedMesh m = load_mesh(a.mesh, a.graph.options());
+  const MeshContext ctx{m.mesh, m.graph};
+  const PartitionResult result = partition_function_of(ctx, registry, values, options, &interrupt_flag());
+
+  std::vector<std::pair<std::string, std::string>> outputs;
+  if (!a.csv.empty()) {
+    write_partition_csv(a.csv, m.graph, result.value);
+    outputs.emplace_back("partition function", a.csv);
+  }
+  if (!a.ply.empty()) {
+    ensure_parent_directory(a.ply);
+    const VertexColors colors = partition_vertex_colors(m.mesh, m.graph, result.value);
+    write_ply(a.ply, m.mesh, &colors);
+    outputs.emplace_back("coloured mesh", a.ply);
+  }
+  if (a.save_samples > 0) {
+    if (a.samples_dir.empty()) throw InvalidArgumentError("--save-samples needs --samples-dir");
+    const int n = std::min<int>(a.save_samples, static_cast<int>(result.samples.size()));
+    for (int i = 0; i < n; ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/sample_%04d.seg", i);
+      const std::vector<int> regions = regions_of_cut(m.graph, result.samples[i].cut_arcs, nullptr);
+      ensure_parent_directory(a.samples_dir + name);
+      write_seg(a.samples_dir + name, labels_per_face(m.graph, regions));
+    }
+    if (n > 0) outputs.emplace_back(std::to_string(n) + " sampled segmentations", a.samples_dir);
+  }
+  if (!a.convergence.empty() && !result.convergence.empty()) {
+    write_convergence_csv(a.convergence, result.convergence);
+    outputs.emplace_back("convergence", a.convergence);
+  }
+  Json cuts;
+  if (with_cuts) {
+    cuts = cuts_json(m.graph, most_consistent_cuts(m.graph, result, a.top));
+    Json doc = provenance_json(command_line(), registry);
+    doc["input"] = {{"path", m.path}, {"sha256", m.sha256}};
+    doc["method"] = method_json(values);
+    doc["sampling"] = sampling_json(options, result);
+    doc["cuts"] = cuts;
+    write_json_file(a.cuts_json_path, doc);
+    outputs.emplace_back("most consistent cuts", a.cuts_json_path);
+  }
+  const double total = seconds_since(t0);
+  if (!a.json.empty()) {
+    Json j = provenance_json(command_line(), registry);
+    j["command"] = with_cuts ? "cuts" : "partition";
+    j["input"] = mesh_json(m);
+    j["method"] = method_json(values);
+    j["sampling"] = sampling_json(options, result);
+    j["timings_seconds"] = {{"read", m.read_seconds},
+                            {"dual_graph", m.graph_seconds},
+                            {"sampling", result.seconds},
+                            {"per_sample", result.samples_completed > 0 ? result.seconds / result.samples_completed : 0.0},
+                            {"total", total}};
+    Json outs = Json::object();
+    for (const auto& [what, path] : outputs) outs[what] = path;
+    j["outputs"] = outs;
+    write_json_file(a.json, j);
+    outputs.emplace_back("run metadata", a.json);
+  }
+  std::cerr << values.method() << ": " << result.samples_completed << " samples in " << result.seconds << " s ("
+            << result.threads << " threads)\n";
+  print_outputs(outputs);
+  command_exit_code() = finish_status(result.interrupted);
+}
+
+}  // namespace
+
+void add_partition_commands(CLI::App& app, Registry& registry) {
+  auto pa = std::make_shared<PartitionArgs>();
+  auto* partition = app.add_subcommand("partition", "compute the partition function (paper section 4, step 3)");
+  add_common(*partition, *pa);
+  partition->add_option("-o,--output", pa->csv, "partition function CSV (v0,v1,value)")->required();
+  partition->add_option("--json", pa->json, "write run metadata JSON");
+  partition->callback([pa, &registry] { run(*pa, false, registry); });
+
+  auto ca = std::make_shared<PartitionArgs>();
+  auto* cuts = app.add_subcommand("cuts", "rank the most consistent cuts (paper section 4, step 4)");
+  add_common(*cuts, *ca);
+  cuts->add_option("--top", ca->top, "number of cuts to report (0 = all distinct cuts)")->capture_default_str();
+  cuts->add_option("--json", ca->cuts_json_path, "most consistent cuts JSON (with provenance)")->required();
+  cuts->add_option("-o,--output", ca->csv, "also write the partition function CSV");
+  cuts->add_option("--run-json", ca->json, "write run metadata JSON");
+  cuts->callback([ca, &registry] { run(*ca, true, registry); });
+}
+
+}  // namespace randcuts

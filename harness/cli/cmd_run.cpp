@@ -1,0 +1,97 @@
+// `randcuts run`: the main job of the README's Quick start.
+#include "algorithms/errors.h"
+#include "algorithms/mesh_io.h"
+#include "algorithms/parallel.h"
+#include "datasets/psb.h"
+#include "harness/cli/cli.h"
+#include "harness/cli/cli_common.h"
+#include "harness/cli/cli_state.h"
+#include "algorithms/outputs.h"
+#include "algorithms/pipeline.h"
+#include "algorithms/progress.h"
+
+#include <filesystem>
+#include <iostream>
+
+namespace randcuts {
+
+void add_run_command(CLI::App& app, Registry& registry) {
+  struct Args {
+    std::string mesh, out;
+    int top = 10;
+    GraphArgs graph;
+    MethodArgs method;
+    SamplingArgs sampling;
+    SegmentationArgs segmentation;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand(
+      "run", "the whole pipeline on one mesh: partition function, most consistent cuts, segmentation");
+  cmd->add_option("mesh", a->mesh, "mesh file")->required();
+  cmd->add_option("--out", a->out, "output folder")->required();
+  cmd->add_option("--top", a->top, "most consistent cuts to report")->capture_default_str();
+  add_method_options(*cmd, a->method);
+  add_sampling_options(*cmd, a->sampling);
+  add_segmentation_options(*cmd, a->segmentation);
+  add_graph_options(*cmd, a->graph);
+  cmd->callback([a, &registry] {
+    const auto t0 = Clock::now();
+    const OptionValues values = a->method.resolve(registry);
+    PartitionOptions sampling = a->sampling.options();
+    sampling.track_convergence = true;
+    const SegmentPipelineOptions seg_options = a->segmentation.options(sampling, a->graph.options());
+    const LoadedMesh m = load_mesh(a->mesh, a->graph.options());
+    const std::string dir = a->out;
+    std::filesystem::create_directories(dir);
+    std::vector<std::pair<std::string, std::string>> outputs;
+
+    // 1. Partition function and most consistent cuts on the full mesh.
+    const PartitionResult pf = partition_function_of(MeshContext{m.mesh, m.graph}, registry, values, sampling, &interrupt_flag());
+    write_partition_csv(dir + "/partition.csv", m.graph, pf.value);
+    outputs.emplace_back("partition function", dir + "/partition.csv");
+    const VertexColors colors = partition_vertex_colors(m.mesh, m.graph, pf.value);
+    write_ply(dir + "/partition.ply", m.mesh, &colors);
+    outputs.emplace_back("partition function (PLY)", dir + "/partition.ply");
+    if (!pf.convergence.empty()) {
+      write_convergence_csv(dir + "/convergence.csv", pf.convergence);
+      outputs.emplace_back("convergence", dir + "/convergence.csv");
+    }
+    Json cuts_doc = provenance_json(command_line(), registry);
+    cuts_doc["input"] = {{"path", m.path}, {"sha256", m.sha256}};
+    cuts_doc["method"] = method_json(values);
+    cuts_doc["sampling"] = sampling_json(sampling, pf);
+    cuts_doc["cuts"] = cuts_json(m.graph, most_consistent_cuts(m.graph, pf, a->top));
+    write_json_file(dir + "/cuts.json", cuts_doc);
+    outputs.emplace_back("most consistent cuts", dir + "/cuts.json");
+
+    // 2. Segmentation (section 7.2), unless interrupted already.
+    SegmentPipelineResult seg;
+    if (!pf.interrupted) {
+      seg = segment_mesh(m.mesh, m.graph, registry, values, seg_options, &interrupt_flag());
+      write_seg(dir + "/segmentation.seg", seg.face_labels);
+      outputs.emplace_back("segmentation", dir + "/segmentation.seg");
+      const FaceColors face_colors = segmentation_face_colors(seg.face_labels);
+      write_ply(dir + "/segmentation.ply", m.mesh, nullptr, &face_colors);
+      outputs.emplace_back("segmentation (PLY)", dir + "/segmentation.ply");
+    }
+    Json j = provenance_json(command_line(), registry);
+    j["command"] = "run";
+    j["input"] = mesh_json(m);
+    j["method"] = method_json(values);
+    j["sampling"] = sampling_json(sampling, pf);
+    j["segmentation"] = segment_pipeline_json(seg_options, seg);
+    j["timings_seconds"] = {{"read", m.read_seconds},
+                            {"dual_graph", m.graph_seconds},
+                            {"partition_function", pf.seconds},
+                            {"segmentation", seg.seconds_decimation + seg.seconds_segmentation + seg.seconds_transfer},
+                            {"total", seconds_since(t0)}};
+    write_json_file(dir + "/run.json", j);
+    outputs.emplace_back("run metadata", dir + "/run.json");
+    std::cerr << values.method() << ": " << pf.samples_completed << " samples in " << pf.seconds << " s; "
+              << seg.num_segments << " segments\n";
+    print_outputs(outputs);
+    command_exit_code() = finish_status(pf.interrupted || seg.interrupted);
+  });
+}
+
+}  // namespace randcuts

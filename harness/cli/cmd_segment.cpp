@@ -1,0 +1,106 @@
+#include "algorithms/errors.h"
+#include "algorithms/mesh_io.h"
+#include "algorithms/parallel.h"
+#include "datasets/psb.h"
+#include "harness/cli/cli.h"
+#include "harness/cli/cli_common.h"
+#include "harness/cli/cli_state.h"
+#include "algorithms/outputs.h"
+#include "algorithms/pipeline.h"
+#include "algorithms/progress.h"
+
+#include <charconv>
+#include <iostream>
+
+namespace randcuts {
+
+int parse_segment_count(const std::string& text) {
+  if (text == "auto") return 0;
+  int k = 0;
+  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), k);
+  if (ec != std::errc() || p != text.data() + text.size() || k < 1) {
+    throw InvalidArgumentError("-k must be a positive integer or 'auto', got '" + text + "'");
+  }
+  return k;
+}
+
+void add_segmentation_options(CLI::App& cmd, SegmentationArgs& a) {
+  cmd.add_option("-k,--segments", a.k, "number of segments, or 'auto' (consistency rule, README)")->capture_default_str();
+  cmd.add_option("--max-segments", a.max_segments, "upper bound for -k auto")->capture_default_str();
+  cmd.add_option("--max-faces", a.max_faces,
+                 "segment a quadric-decimated copy with this many faces and map labels back (0 = never)")
+      ->capture_default_str();
+  cmd.add_option("--auto-growth", a.auto_growth,
+                 "-k auto: stop once the cut cost grew by this many times the first split's increase")
+      ->capture_default_str();
+}
+
+SegmentPipelineOptions SegmentationArgs::options(const PartitionOptions& sampling, const DualGraphOptions& graph) const {
+  SegmentPipelineOptions o;
+  o.num_segments = parse_segment_count(k);
+  o.max_segments = max_segments;
+  if (max_faces < 0) throw InvalidArgumentError("--max-faces must be >= 0");
+  o.max_faces = max_faces;
+  o.sampling = sampling;
+  if (!(auto_growth > 0)) throw InvalidArgumentError("--auto-growth must be positive");
+  o.auto_rule.cost_growth = auto_growth;
+  o.graph = graph;
+  return o;
+}
+
+void add_segment_command(CLI::App& app, Registry& registry) {
+  struct Args {
+    std::string mesh, seg, ply, json;
+    GraphArgs graph;
+    MethodArgs method;
+    SamplingArgs sampling;
+    SegmentationArgs segmentation;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("segment", "segment a mesh with the most consistent cuts (paper section 7.2)");
+  cmd->add_option("mesh", a->mesh, "mesh file")->required();
+  add_method_options(*cmd, a->method);
+  add_sampling_options(*cmd, a->sampling);
+  add_segmentation_options(*cmd, a->segmentation);
+  add_graph_options(*cmd, a->graph);
+  cmd->add_option("-o,--output", a->seg, "segmentation (.seg: one label per input face, 0..K-1)")->required();
+  cmd->add_option("--ply", a->ply, "PLY with one colour per segment");
+  cmd->add_option("--json", a->json, "write run metadata JSON");
+  cmd->callback([a, &registry] {
+    const auto t0 = Clock::now();
+    const OptionValues values = a->method.resolve(registry);
+    const PartitionOptions sampling = a->sampling.options();
+    const SegmentPipelineOptions options = a->segmentation.options(sampling, a->graph.options());
+    const LoadedMesh m = load_mesh(a->mesh, a->graph.options());
+    const SegmentPipelineResult r = segment_mesh(m.mesh, m.graph, registry, values, options, &interrupt_flag());
+    std::vector<std::pair<std::string, std::string>> outputs;
+    ensure_parent_directory(a->seg);
+    write_seg(a->seg, r.face_labels);
+    outputs.emplace_back("segmentation", a->seg);
+    if (!a->ply.empty()) {
+      ensure_parent_directory(a->ply);
+      const FaceColors colors = segmentation_face_colors(r.face_labels);
+      write_ply(a->ply, m.mesh, nullptr, &colors);
+      outputs.emplace_back("coloured segmentation", a->ply);
+    }
+    if (!a->json.empty()) {
+      Json j = provenance_json(command_line(), registry);
+      j["command"] = "segment";
+      j["input"] = mesh_json(m);
+      j["method"] = method_json(values);
+      j["sampling"] = {{"seed", sampling.seed}, {"samples_per_partition_function", sampling.samples},
+                       {"threads", sampling.threads}, {"weighting", to_string(sampling.weighting)}};
+      j["segmentation"] = segment_pipeline_json(options, r);
+      j["timings_seconds"] = {{"read", m.read_seconds}, {"dual_graph", m.graph_seconds},
+                              {"total", seconds_since(t0)}};
+      write_json_file(a->json, j);
+      outputs.emplace_back("run metadata", a->json);
+    }
+    std::cerr << values.method() << ": " << r.num_segments << " segments"
+              << (r.decimated ? " (segmented at " + with_commas(r.working_faces) + " faces)" : "") << "\n";
+    print_outputs(outputs);
+    command_exit_code() = finish_status(r.interrupted);
+  });
+}
+
+}  // namespace randcuts

@@ -1,0 +1,250 @@
+#include "harness/evaluation/evaluation.h"
+
+#include "algorithms/errors.h"
+#include "algorithms/mesh_io.h"
+#include "algorithms/options.h"
+#include "algorithms/progress.h"
+
+#include <algorithm>
+#include <charconv>
+#include <map>
+#include <set>
+
+namespace randcuts {
+
+std::string to_string(ReferenceRow row) {
+  switch (row) {
+    case ReferenceRow::Human: return "Human";
+    case ReferenceRow::None: return "None";
+    case ReferenceRow::Every: return "Every";
+  }
+  return "?";
+}
+
+namespace {
+Json number_or_null(double x) { return std::isnan(x) ? Json(nullptr) : Json(x); }
+double number_or_nan(const Json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
+
+int count_segments(const std::vector<int>& labels) {
+  return static_cast<int>(std::set<int>(labels.begin(), labels.end()).size());
+}
+}  // namespace
+
+Json metrics_to_json(const SegmentationMetrics& m) {
+  return {{"cut_discrepancy", number_or_null(m.cut_discrepancy)},
+          {"hamming", m.hamming},
+          {"hamming_rm", m.hamming_rm},
+          {"hamming_rf", m.hamming_rf},
+          {"rand_index", m.rand_index},
+          {"gce", m.gce},
+          {"lce", m.lce},
+          {"gce_area", m.gce_area},
+          {"lce_area", m.lce_area}};
+}
+
+SegmentationMetrics metrics_from_json(const Json& j) {
+  SegmentationMetrics m;
+  m.cut_discrepancy = number_or_nan(j.at("cut_discrepancy"));
+  m.hamming = j.at("hamming");
+  m.hamming_rm = j.at("hamming_rm");
+  m.hamming_rf = j.at("hamming_rf");
+  m.rand_index = j.at("rand_index");
+  m.gce = j.at("gce");
+  m.lce = j.at("lce");
+  m.gce_area = j.at("gce_area");
+  m.lce_area = j.at("lce_area");
+  return m;
+}
+
+Json model_result_json(const ModelResult& r) {
+  return {{"id", r.id},
+          {"category", r.category},
+          {"method", r.method},
+          {"faces", r.faces},
+          {"target_segments", r.target_segments},
+          {"segments", r.segments},
+          {"human_segmentations", r.human_segmentations},
+          {"human_mean_segments", r.human_mean_segments},
+          {"metrics", metrics_to_json(r.metrics)},
+          {"seconds", r.seconds},
+          {"details", r.details}};
+}
+
+ModelResult model_result_from_json(const Json& j) {
+  ModelResult r;
+  r.id = j.at("id");
+  r.category = j.at("category");
+  r.method = j.at("method");
+  r.faces = j.at("faces");
+  r.target_segments = j.at("target_segments");
+  r.segments = j.at("segments");
+  r.human_segmentations = j.at("human_segmentations");
+  r.human_mean_segments = j.at("human_mean_segments");
+  r.metrics = metrics_from_json(j.at("metrics"));
+  r.seconds = j.at("seconds");
+  if (j.contains("details")) r.details = j.at("details");
+  return r;
+}
+
+LoadedModel load_model(const PsbModel& model) {
+  LoadedModel out;
+  out.model = &model;
+  out.mesh = read_mesh(model.mesh_path);
+  out.graph = build_dual_graph(out.mesh);
+  for (const auto& path : model.human_segmentations) out.humans.push_back(read_seg(path, out.mesh.num_faces()));
+  if (out.humans.empty()) throw IoError(model.mesh_path + ": model has no human segmentations");
+  return out;
+}
+
+namespace {
+ModelResult base_result(const LoadedModel& m, const std::string& label) {
+  ModelResult r;
+  r.id = m.model->id;
+  r.category = m.model->category;
+  r.method = label;
+  r.faces = m.mesh.num_faces();
+  r.human_segmentations = static_cast<int>(m.humans.size());
+  double total = 0;
+  for (const auto& h : m.humans) total += count_segments(h);
+  r.human_mean_segments = total / m.humans.size();
+  return r;
+}
+}  // namespace
+
+ModelResult evaluate_reference(const LoadedModel& m, ReferenceRow row) {
+  ModelResult r = base_result(m, to_string(row));
+  const MetricMesh metric_mesh(m.mesh);
+  switch (row) {
+    case ReferenceRow::Human:
+      if (m.humans.size() < 2) throw InvalidArgumentError("model " + std::to_string(r.id) + " has one human segmentation");
+      r.metrics = human_consistency(metric_mesh, m.humans);
+      r.segments = static_cast<int>(std::lround(r.human_mean_segments));
+      break;
+    case ReferenceRow::None:
+      r.metrics = average_against(metric_mesh, std::vector<int>(m.mesh.num_faces(), 0), m.humans);
+      r.segments = 1;
+      break;
+    case ReferenceRow::Every: {
+      std::vector<int> every(m.mesh.num_faces());
+      for (int f = 0; f < m.mesh.num_faces(); ++f) every[f] = f;
+      r.metrics = average_against(metric_mesh, every, m.humans);
+      r.segments = m.mesh.num_faces();
+      break;
+    }
+  }
+  return r;
+}
+
+ModelResult evaluate_method(const LoadedModel& m, const Registry& registry, const OptionValues& method,
+                            const std::string& label, const SegmentPipelineOptions& options,
+                            const std::string& seg_path, const std::atomic<bool>* stop) {
+  ModelResult r = base_result(m, label);
+  r.target_segments = options.num_segments;
+  const auto t0 = Clock::now();
+  const SegmentPipelineResult seg = segment_mesh(m.mesh, m.graph, registry, method, options, stop);
+  r.seconds = seconds_since(t0);
+  if (seg.interrupted) throw InterruptedError("model " + std::to_string(r.id) + " was interrupted");
+  r.segments = seg.num_segments;
+  r.details = segment_pipeline_json(options, seg);
+  if (!seg_path.empty()) write_seg(seg_path, seg.face_labels);
+  r.metrics = average_against(MetricMesh(m.mesh), seg.face_labels, m.humans);
+  return r;
+}
+
+int target_segments(const PsbDataset& ds, int id, const std::string& counts) {
+  if (counts == "auto") return 0;
+  const auto it = ds.segment_counts.find(counts);
+  if (it != ds.segment_counts.end()) {
+    const auto k = it->second.find(id);
+    if (k == it->second.end() || k->second < 1) {
+      throw FormatError(ds.root + ": nSeg file for " + counts + " has no count for model " + std::to_string(id));
+    }
+    return k->second;
+  }
+  int k = 0;
+  const auto [p, ec] = std::from_chars(counts.data(), counts.data() + counts.size(), k);
+  if (ec == std::errc() && p == counts.data() + counts.size() && k >= 1) return k;
+  if (counts == "by-model" || counts == "by-category" || counts == "by-dataset") {
+    throw IoError(ds.root + ": util/parameters has no nSeg file for " + counts);
+  }
+  throw InvalidArgumentError("--counts must be by-model, by-category, by-dataset, auto or a positive number, got '" +
+                             counts + "'");
+}
+
+std::vector<SummaryRow> summarize(const std::vector<ModelResult>& results) {
+  std::map<std::pair<std::string, std::string>, std::vector<const ModelResult*>> groups;
+  std::vector<std::string> method_order;
+  for (const auto& r : results) {
+    if (std::find(method_order.begin(), method_order.end(), r.method) == method_order.end()) {
+      method_order.push_back(r.method);
+    }
+    groups[{r.method, r.category}].push_back(&r);
+    groups[{r.method, "all"}].push_back(&r);
+  }
+  std::vector<SummaryRow> rows;
+  for (const auto& method : method_order) {
+    std::vector<std::string> categories = {"all"};
+    std::set<std::string> seen;
+    for (const auto& r : results) {
+      if (r.method == method && seen.insert(r.category).second) categories.push_back(r.category);
+    }
+    for (const auto& category : categories) {
+      const auto& members = groups[{method, category}];
+      SummaryRow row;
+      row.method = method;
+      row.category = category;
+      row.models = static_cast<int>(members.size());
+      MetricsMean metrics;
+      for (const ModelResult* r : members) {
+        metrics.add(r->metrics);
+        row.mean_seconds += r->seconds;
+        row.mean_segments += r->segments;
+        row.mean_target_segments += r->target_segments;
+        row.mean_human_segments += r->human_mean_segments;
+      }
+      row.mean = metrics.mean();
+      row.cd_models = metrics.cut_discrepancy_count();
+      const double inv = row.models > 0 ? 1.0 / row.models : 0.0;
+      for (double* x : {&row.mean_seconds, &row.mean_segments, &row.mean_target_segments, &row.mean_human_segments}) {
+        *x *= inv;
+      }
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+namespace {
+std::string cell(double x) { return std::isnan(x) ? "" : format_double(x); }
+
+std::string metric_cells(const SegmentationMetrics& m) {
+  return cell(m.cut_discrepancy) + "," + cell(m.hamming) + "," + cell(m.hamming_rm) + "," + cell(m.hamming_rf) + "," +
+         cell(m.rand_index) + "," + cell(m.gce) + "," + cell(m.lce) + "," + cell(m.gce_area) + "," + cell(m.lce_area);
+}
+const char* kMetricHeader = "cut_discrepancy,hamming,hamming_rm,hamming_rf,rand_index,gce,lce,gce_area,lce_area";
+}  // namespace
+
+std::string per_model_csv(const std::vector<ModelResult>& results) {
+  std::string out = std::string("method,id,category,faces,target_segments,segments,human_segmentations,"
+                                "human_mean_segments,") + kMetricHeader + ",seconds\n";
+  for (const auto& r : results) {
+    out += r.method + "," + std::to_string(r.id) + "," + r.category + "," + std::to_string(r.faces) + "," +
+           std::to_string(r.target_segments) + "," + std::to_string(r.segments) + "," +
+           std::to_string(r.human_segmentations) + "," + format_double(r.human_mean_segments) + "," +
+           metric_cells(r.metrics) + "," + format_double(r.seconds) + "\n";
+  }
+  return out;
+}
+
+std::string summary_csv(const std::vector<SummaryRow>& rows) {
+  std::string out = std::string("method,category,models,cd_models,") + kMetricHeader +
+                    ",mean_seconds,mean_segments,mean_target_segments,mean_human_segments\n";
+  for (const auto& r : rows) {
+    out += r.method + "," + r.category + "," + std::to_string(r.models) + "," + std::to_string(r.cd_models) + "," +
+           metric_cells(r.mean) + "," + format_double(r.mean_seconds) + "," + format_double(r.mean_segments) + "," +
+           format_double(r.mean_target_segments) + "," + format_double(r.mean_human_segments) + "\n";
+  }
+  return out;
+}
+
+}  // namespace randcuts

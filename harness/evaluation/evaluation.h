@@ -1,0 +1,79 @@
+// Benchmark evaluation over a PSB folder: per-model segmentation, metrics
+// against the human segmentations, reference rows, resumable results.
+#pragma once
+
+#include "datasets/psb.h"
+#include "algorithms/metrics.h"
+#include "algorithms/provenance.h"
+#include "algorithms/pipeline.h"
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace randcuts {
+
+// Reference rows of the benchmark, computed by the same metric code.
+enum class ReferenceRow { Human, None, Every };
+std::string to_string(ReferenceRow row);
+
+struct ModelResult {
+  int id = 0;
+  std::string category;
+  std::string method;        // row label ("mincut", "Human", ...)
+  int faces = 0;
+  int target_segments = 0;   // K asked for (0 = automatic)
+  int segments = 0;          // K produced
+  int human_segmentations = 0;
+  double human_mean_segments = 0;  // mean segment count of the human segmentations
+  SegmentationMetrics metrics;
+  double seconds = 0;        // segmentation time (0 for reference rows)
+  Json details;              // pipeline metadata (decimation, splits, ...)
+};
+
+// The four metrics as JSON (Cut Discrepancy null when undefined) and back.
+Json metrics_to_json(const SegmentationMetrics& m);
+SegmentationMetrics metrics_from_json(const Json& j);
+
+Json model_result_json(const ModelResult& r);
+ModelResult model_result_from_json(const Json& j);
+
+// Loads a model's mesh and its human segmentations (validated against the mesh).
+struct LoadedModel {
+  const PsbModel* model = nullptr;
+  TriangleMesh mesh;
+  DualGraph graph;
+  std::vector<std::vector<int>> humans;
+};
+LoadedModel load_model(const PsbModel& model);
+
+// Reference row for one model.
+ModelResult evaluate_reference(const LoadedModel& model, ReferenceRow row);
+
+// Segment one model with `method` and score it against its humans. Writes the
+// segmentation to `seg_path` if not empty.
+ModelResult evaluate_method(const LoadedModel& model, const Registry& registry, const OptionValues& method,
+                            const std::string& label, const SegmentPipelineOptions& options,
+                            const std::string& seg_path, const std::atomic<bool>* stop);
+
+// The target K of a model for a --counts choice: "by-model", "by-category",
+// "by-dataset" (from the benchmark's nSeg files), "auto" (0) or a number.
+int target_segments(const PsbDataset& ds, int id, const std::string& counts);
+
+// Summary rows: one per (method, category) plus (method, "all"); means over
+// models (Cut Discrepancy over models where it is defined).
+struct SummaryRow {
+  std::string method, category;
+  int models = 0;
+  int cd_models = 0;
+  SegmentationMetrics mean;
+  double mean_seconds = 0;
+  double mean_segments = 0, mean_target_segments = 0, mean_human_segments = 0;
+};
+std::vector<SummaryRow> summarize(const std::vector<ModelResult>& results);
+
+std::string per_model_csv(const std::vector<ModelResult>& results);
+std::string summary_csv(const std::vector<SummaryRow>& rows);
+
+}  // namespace randcuts

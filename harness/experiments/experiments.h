@@ -1,0 +1,95 @@
+// The experiment harness (paper §6): every experiment is a list of
+// independent work units; each unit's rows are saved to its own file as soon
+// as it finishes, so an interrupted run resumes where it stopped, and units
+// can be split across machines (--shard i/n) and merged afterwards.
+//
+// Output: <out>/<experiment>.csv in long format
+//   experiment,mesh,method,setting,x,seed,metric,value
+// (one row per mesh x method x setting x seed x metric; x is the setting's
+// number where it has one: iteration, σ, face count, ...), and
+// <out>/<experiment>.json with provenance (revision, options, seeds, dataset,
+// file hashes).
+#pragma once
+
+#include "algorithms/registry.h"
+#include "algorithms/provenance.h"
+
+#include <atomic>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace randcuts {
+
+struct ExperimentOptions {
+  std::vector<std::string> methods;  // empty = the experiment's default
+  std::vector<std::string> meshes;   // empty = the experiment's default
+  uint64_t seed = 1;
+  bool full = false;                 // the paper-size run instead of the small default
+  int threads = 0;                   // for each partition function; results do not depend on it
+  int shard_index = 0, shard_count = 1;
+  std::string out;
+  std::string psb_dir, poses_dir;    // data folders ("" = not available)
+  const Registry* registry = nullptr;  // methods (built-ins, plugins); required
+  std::vector<std::string> command_line;  // for provenance
+
+  const Registry& methods_registry() const;  // *registry, or InvalidArgumentError
+};
+
+struct ExperimentRow {
+  std::string mesh, method, setting;
+  double x = std::numeric_limits<double>::quiet_NaN();
+  uint64_t seed = 0;
+  std::string metric;
+  double value = 0;
+};
+
+struct ExperimentUnit {
+  std::string key;          // unique and stable: names the result file
+  std::string label;        // for progress lines
+  std::function<std::vector<ExperimentRow>()> run;
+};
+
+// Inputs an experiment used (for provenance).
+struct ExperimentPlan {
+  std::vector<ExperimentUnit> units;
+  Json inputs = Json::object();  // e.g. {"meshes": [{"path", "sha256"}], "dataset": ...}
+  Json settings = Json::object();
+};
+
+struct Experiment {
+  std::string name;
+  std::string description;
+  std::function<ExperimentPlan(const ExperimentOptions&)> plan;
+  // Optional: rows computed from all units' rows once every unit is done
+  // (e.g. fitted growth exponents, per-class summaries).
+  std::function<std::vector<ExperimentRow>(const std::vector<ExperimentRow>&)> derive;
+};
+
+const std::vector<Experiment>& experiments();
+const Experiment& find_experiment(const std::string& name);
+
+// Runs the units of this shard that have no result yet, then writes the CSV
+// and JSON from every unit result present in <out>. Returns true if all units
+// of the plan have results (false when interrupted or other shards are missing).
+bool run_experiment(const Experiment& e, const ExperimentOptions& options, const std::atomic<bool>* stop);
+
+// Copies unit results from shard folders into `out` and rewrites the outputs.
+void merge_experiment(const Experiment& e, const ExperimentOptions& options, const std::vector<std::string>& shards);
+
+// --- helpers shared by the experiments ---
+
+// Length-weighted Pearson correlation of two per-edge functions.
+double weighted_correlation(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& w);
+
+// Where tests and users find default meshes.
+std::string embedded_mesh(const std::string& name);  // datasets/meshes/<name>
+std::string psb_mesh(const ExperimentOptions& o, int id);  // "" if no PSB folder
+
+std::string csv_escape(const std::string& s);
+
+}  // namespace randcuts

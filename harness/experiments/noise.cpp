@@ -1,0 +1,102 @@
+// noise (§6.4, Fig. 10): vertices moved in a random direction by a Gaussian
+// of σ x the mean edge length; stability of the partition function and of
+// the segmentation against the clean mesh (same connectivity).
+#include "algorithms/errors.h"
+#include "harness/experiments/common.h"
+#include "algorithms/metrics.h"
+
+namespace randcuts {
+
+TriangleMesh add_vertex_noise(const TriangleMesh& mesh, double sigma_edges, double mean_edge, uint64_t seed) {
+  TriangleMesh out = mesh;
+  Rng rng(seed);
+  for (auto& v : out.vertices) {
+    Vec3 dir(standard_normal(rng), standard_normal(rng), standard_normal(rng));
+    const double len = dir.norm();
+    if (len > 0) dir /= len;
+    v += dir * (standard_normal(rng) * sigma_edges * mean_edge);
+  }
+  return out;
+}
+
+double mean_edge_length(const DualGraph& g) {
+  double s = 0;
+  for (double l : g.edge_length) s += l;
+  return g.num_arcs() > 0 ? s / g.num_arcs() : 0.0;
+}
+
+namespace {
+std::vector<std::string> default_meshes(const ExperimentOptions& o) {
+  std::vector<std::string> out = {embedded_mesh("elephant.off")};
+  const std::vector<int> ids = o.full ? std::vector<int>{1, 81, 161, 281, 381} : std::vector<int>{1};
+  for (int id : ids) {
+    const std::string p = psb_mesh(o, id);
+    if (!p.empty()) out.push_back(p);
+  }
+  return out;
+}
+}  // namespace
+
+Experiment noise_experiment() {
+  Experiment e;
+  e.name = "noise";
+  e.description = "partition-function correlation and segmentation agreement under vertex noise (paper Fig. 10)";
+  e.plan = [](const ExperimentOptions& o) {
+    ExperimentPlan plan;
+    const std::vector<double> sigmas = {0, 0.025, 0.05, 0.1, 0.2, 0.4};
+    const int noise_seeds = o.full ? 5 : 2;
+    const int faces = 4000, samples = 400;
+    const std::vector<std::string> meshes = o.meshes.empty() ? default_meshes(o) : o.meshes;
+    const std::vector<MethodSetting> methods =
+        method_settings(o, o.full ? std::vector<std::string>{"mincut", "kmeans", "hierarchical"}
+                                  : std::vector<std::string>{"mincut"});
+    plan.settings = {{"sigmas", sigmas}, {"noise_seeds", noise_seeds}, {"faces", faces}, {"samples", samples},
+                     {"noise", "each vertex moves along a uniformly random direction by N(0, sigma * mean edge length)"},
+                     {"correlation", "Pearson, weighted by the clean mesh's edge lengths"}};
+    plan.inputs["meshes"] = Json::array();
+    for (const auto& p : meshes) plan.inputs["meshes"].push_back(file_record(p));
+    for (const auto& path : meshes) {
+      for (const auto& m : methods) {
+        const int k = segments_for(o, path);
+        const std::string id = "noise|" + path + "|" + m.label + "|" + std::to_string(noise_seeds) + "|" +
+                               std::to_string(k) + "|" + std::to_string(o.seed);
+        ExperimentUnit u;
+        u.key = id;
+        u.label = m.label + " on " + path;
+        u.run = [=] {
+          const PreparedMesh& clean = prepared_mesh(path, faces);
+          const uint64_t seed = unit_seed(o.seed, id);
+          // The same sampling seed everywhere: differences come from the geometry.
+          const PartitionResult pf0 = partition_of(*o.registry, clean, m, samples, seed, o.threads);
+          const std::vector<int> seg0 = segmentation_of(*o.registry, clean, m, k, samples, seed, o.threads);
+          const MetricMesh metric(clean.mesh);
+          const double edge = mean_edge_length(clean.graph);
+          std::vector<ExperimentRow> rows;
+          for (double sigma : sigmas) {
+            for (int ns = 0; ns < (sigma == 0 ? 1 : noise_seeds); ++ns) {
+              const uint64_t noise_seed = derive_seed(seed, 1000 + ns);
+              auto noisy = prepared_from(clean.name, add_vertex_noise(clean.mesh, sigma, edge, noise_seed));
+              if (noisy->graph.num_arcs() != clean.graph.num_arcs()) {
+                throw InvalidArgumentError("noise changed the connectivity");  // cannot happen: same faces
+              }
+              const PartitionResult pf = partition_of(*o.registry, *noisy, m, samples, seed, o.threads);
+              const std::vector<int> seg = segmentation_of(*o.registry, *noisy, m, k, samples, seed, o.threads);
+              const SegmentationMetrics sm = compare_segmentations(metric, seg, seg0);
+              const std::string setting = "sigma=" + format_double(sigma);
+              rows.push_back({clean.name, m.label, setting, sigma, noise_seed, "pf_correlation",
+                              weighted_correlation(pf.value, pf0.value, clean.graph.edge_length)});
+              rows.push_back({clean.name, m.label, setting, sigma, noise_seed, "rand_index", sm.rand_index});
+              rows.push_back({clean.name, m.label, setting, sigma, noise_seed, "cut_discrepancy", sm.cut_discrepancy});
+            }
+          }
+          return rows;
+        };
+        plan.units.push_back(std::move(u));
+      }
+    }
+    return plan;
+  };
+  return e;
+}
+
+}  // namespace randcuts
