@@ -121,7 +121,7 @@ def main(argv=None):
     for method in ("mincut", "kmeans", "hierarchical"):
         pf = os.path.join(fig, f"elephant_{method}.csv")
         run.rc("partition", ELEPHANT, "-m", method, "-o", pf, "--save-samples", "4", "--samples-dir",
-               os.path.join(fig, f"elephant_{method}_samples"), "--json", os.path.join(fig, f"elephant_{method}.json"),
+               os.path.join(fig, f"elephant_{method}_samples"), "--meta", os.path.join(fig, f"elephant_{method}.json"),
                skip_if=pf)
         samples_groups.append(["--group", method, pf] +
                               [os.path.join(fig, f"elephant_{method}_samples", f"sample_{i:04d}.seg") for i in range(4)])
@@ -134,7 +134,7 @@ def main(argv=None):
         run.rc("partition", ELEPHANT, "-m", method, "-o", os.path.join(fig, f"elephant_{method}.csv"),
                skip_if=os.path.join(fig, f"elephant_{method}.csv"))
     cuts = os.path.join(fig, "elephant_cuts.json")
-    run.rc("cuts", ELEPHANT, "--top", "6", "--json", cuts, skip_if=cuts)
+    run.rc("cuts", ELEPHANT, "--top", "6", "-o", cuts, skip_if=cuts)
     # Noise ladder (elephant at 4K faces, as the noise experiment).
     noise_panels = []
     for sigma in ("0", "0.05", "0.1", "0.2", "0.4"):

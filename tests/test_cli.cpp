@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include <sys/wait.h>
@@ -71,6 +72,63 @@ TEST(Cli, InfoPrintsTheSummaryLine) {
   EXPECT_EQ(Json::parse(j.out)["boundary_edges"], 8);
 }
 
+TEST(Cli, InfoOnSeveralMeshesPrintsJsonLinesAndKeepsGoing) {
+  const std::string good = test::data_path("corpus/open_grid.off");
+  const std::string dir = test::temp_dir("cli-info-lines");
+  const std::string bad = dir + "/bad.off";
+  write_file_atomic(bad, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  const auto r = run_cli("info --json '" + good + "' '" + bad + "' '" + good + "'");
+  EXPECT_EQ(r.exit_code, 2);  // one mesh failed
+  std::vector<Json> lines;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);) lines.push_back(Json::parse(line));  // each line is one object
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_TRUE(lines[0]["valid"].get<bool>());
+  EXPECT_EQ(lines[0]["faces"], 8);
+  EXPECT_FALSE(lines[1]["valid"].get<bool>());
+  EXPECT_EQ(lines[1]["path"], bad);
+  EXPECT_NE(lines[1]["error"].get<std::string>().find("refers to vertex 7"), std::string::npos) << lines[1].dump();
+  EXPECT_TRUE(lines[2]["valid"].get<bool>());
+  // Text mode keeps going too: two summary lines, one error line.
+  const auto t = run_cli("info '" + good + "' '" + bad + "' '" + good + "'");
+  EXPECT_EQ(t.exit_code, 2);
+  EXPECT_EQ(count_lines(t.out), 2);
+  EXPECT_NE(t.err.find("randcuts: error: " + bad), std::string::npos) << t.err;
+}
+
+TEST(Cli, DeprecatedSpellingsStillWorkWithAWarning) {
+  const std::string dir = test::temp_dir("cli-deprecated");
+  const std::string mesh = creature_file(dir);
+  // --iterations = --samples, --json FILE = --meta FILE.
+  auto r = run_cli("partition '" + mesh + "' --iterations 20 -o '" + dir + "/old.csv' --json '" + dir + "/old.json'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: --iterations is deprecated"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning: --json FILE is deprecated"), std::string::npos) << r.err;
+  EXPECT_EQ(Json::parse(read_file(dir + "/old.json"))["sampling"]["samples_completed"], 20);
+  r = run_cli("partition '" + mesh + "' -n 20 -o '" + dir + "/new.csv' --meta '" + dir + "/new.json'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("deprecated"), std::string::npos) << r.err;
+  EXPECT_EQ(read_file(dir + "/old.csv"), read_file(dir + "/new.csv"));
+  // The old cuts form: --json CUTS.json with -o PF.csv and --run-json META.
+  r = run_cli("cuts '" + mesh + "' -n 20 --json '" + dir + "/cuts_old.json' -o '" + dir + "/pf_old.csv' --run-json '" +
+              dir + "/meta_old.json'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("cuts --json CUTS.json is deprecated"), std::string::npos) << r.err;
+  r = run_cli("cuts '" + mesh + "' -n 20 -o '" + dir + "/cuts_new.json' --partition-csv '" + dir +
+              "/pf_new.csv' --meta '" + dir + "/meta_new.json'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(dir + "/pf_old.csv"), read_file(dir + "/pf_new.csv"));
+  EXPECT_EQ(Json::parse(read_file(dir + "/cuts_old.json"))["cuts"], Json::parse(read_file(dir + "/cuts_new.json"))["cuts"]);
+  EXPECT_EQ(Json::parse(read_file(dir + "/meta_new.json"))["command"], "cuts");
+  // cuts without an output file is an error, not a silent run.
+  r = run_cli("cuts '" + mesh + "' -n 20");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("give the output file with -o"), std::string::npos) << r.err;
+  // Both spellings at once is ambiguous.
+  r = run_cli("partition '" + mesh + "' -n 5 -o '" + dir + "/x.csv' --meta '" + dir + "/a.json' --json '" + dir + "/b.json'");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
 TEST(Cli, ListPrintsTheRegistry) {
   const auto r = run_cli("list --json");
   ASSERT_EQ(r.exit_code, 0);
@@ -83,7 +141,7 @@ TEST(Cli, ListPrintsTheRegistry) {
 TEST(Cli, PartitionWritesCsvJsonAndPly) {
   const std::string dir = test::temp_dir("cli-partition");
   const std::string mesh = creature_file(dir);
-  const auto r = run_cli("partition '" + mesh + "' -n 40 --seed 3 -o '" + dir + "/pf.csv' --json '" + dir +
+  const auto r = run_cli("partition '" + mesh + "' -n 40 --seed 3 -o '" + dir + "/pf.csv' --meta '" + dir +
                          "/run.json' --ply '" + dir + "/pf.ply' --convergence '" + dir + "/conv.csv'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_file(dir + "/pf.csv").rfind("v0,v1,value\n", 0), 0u);
@@ -112,12 +170,12 @@ TEST(Cli, ThreadCountDoesNotChangeTheOutput) {
 TEST(Cli, CutsAndSegmentAndRun) {
   const std::string dir = test::temp_dir("cli-run");
   const std::string mesh = creature_file(dir);
-  auto r = run_cli("cuts '" + mesh + "' -n 60 --top 4 --json '" + dir + "/cuts.json'");
+  auto r = run_cli("cuts '" + mesh + "' -n 60 --top 4 -o '" + dir + "/cuts.json'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Json cuts = Json::parse(read_file(dir + "/cuts.json"));
   EXPECT_EQ(cuts["cuts"].size(), 4u);
   EXPECT_GE(cuts["cuts"][0]["consistency"].get<double>(), cuts["cuts"][3]["consistency"].get<double>());
-  r = run_cli("segment '" + mesh + "' -k 5 -n 60 -o '" + dir + "/s.seg' --ply '" + dir + "/s.ply' --json '" + dir +
+  r = run_cli("segment '" + mesh + "' -k 5 -n 60 -o '" + dir + "/s.seg' --ply '" + dir + "/s.ply' --meta '" + dir +
               "/s.json'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(count_lines(read_file(dir + "/s.seg")), make_voxel_creature(2).mesh.num_faces());
@@ -145,7 +203,7 @@ TEST(Cli, InterruptSavesFinishedSamples) {
   if (pid == 0) {
     freopen("/dev/null", "w", stderr);
     freopen("/dev/null", "w", stdout);
-    execl(binary.c_str(), binary.c_str(), "partition", mesh.c_str(), "-n", "100000000", "-o", csv.c_str(), "--json",
+    execl(binary.c_str(), binary.c_str(), "partition", mesh.c_str(), "-n", "100000000", "-o", csv.c_str(), "--meta",
           json.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }

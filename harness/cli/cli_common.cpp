@@ -71,11 +71,35 @@ void add_method_options(CLI::App& cmd, MethodArgs& args, const std::string& defa
 }
 
 
+void warn_deprecated(const std::string& old_spelling, const std::string& new_spelling) {
+  std::cerr << "randcuts: warning: " << old_spelling << " is deprecated and will be removed in the next release; use "
+            << new_spelling << "\n";
+}
+
+std::string MetaArgs::path() const {
+  if (!legacy_json.empty()) {
+    if (!meta.empty()) throw InvalidArgumentError("give --meta only (--json FILE is its deprecated spelling)");
+    warn_deprecated("--json FILE", "--meta FILE");
+    return legacy_json;
+  }
+  return meta;
+}
+
+void add_meta_option(CLI::App& cmd, MetaArgs& args, bool legacy_json) {
+  cmd.add_option("--meta", args.meta, "write run metadata JSON (provenance, every option, timings)");
+  if (legacy_json) cmd.add_option("--json", args.legacy_json, "deprecated spelling of --meta")->group("");
+}
+
 PartitionOptions SamplingArgs::options() const {
-  if (iterations < 1) throw InvalidArgumentError("--iterations must be at least 1");
+  int n = samples;
+  if (legacy_iterations) {
+    warn_deprecated("--iterations", "-n/--samples");
+    n = *legacy_iterations;
+  }
+  if (n < 1) throw InvalidArgumentError("--samples must be at least 1");
   if (threads < 0) throw InvalidArgumentError("--threads must be >= 0");
   PartitionOptions o;
-  o.samples = iterations;
+  o.samples = n;
   o.seed = seed;
   o.threads = threads;
   o.weighting = parse_sample_weighting(weighting);
@@ -83,7 +107,8 @@ PartitionOptions SamplingArgs::options() const {
 }
 
 void add_sampling_options(CLI::App& cmd, SamplingArgs& args) {
-  cmd.add_option("-n,--iterations", args.iterations, "number of sampled segmentations")->capture_default_str();
+  cmd.add_option("-n,--samples", args.samples, "number of sampled segmentations")->capture_default_str();
+  cmd.add_option("--iterations", args.legacy_iterations, "deprecated spelling of --samples")->group("");
   cmd.add_option("--seed", args.seed, "random seed (sample i uses a generator derived from (seed, i))")
       ->capture_default_str();
   cmd.add_option("--threads", args.threads, "worker threads (0 = all cores); results do not depend on it")

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,8 +42,28 @@ struct MethodArgs {
 };
 void add_method_options(CLI::App& cmd, MethodArgs& args, const std::string& default_method = "mincut");
 
+// One flag vocabulary for every command (README "Command line"):
+//   -o/--output FILE   the command's main output file
+//   --out DIR          the output folder of folder-writing commands (run, eval, experiment)
+//   --meta FILE        run metadata JSON (provenance, options, timings)
+//   --json             print JSON on stdout instead of text (info: JSON Lines)
+//   -n/--samples N     sampled segmentations per partition function
+// Old spellings keep working for one release with a deprecation line on
+// stderr: --iterations (= --samples), --json FILE (= --meta FILE), and for
+// `cuts` --json FILE (= -o FILE, with -o then meaning --partition-csv) and
+// --run-json FILE (= --meta FILE).
+void warn_deprecated(const std::string& old_spelling, const std::string& new_spelling);
+
+// `--meta FILE` and its deprecated spelling `--json FILE`.
+struct MetaArgs {
+  std::string meta, legacy_json;
+  std::string path() const;  // "" when neither was given; warns on the old spelling
+};
+void add_meta_option(CLI::App& cmd, MetaArgs& args, bool legacy_json = true);
+
 struct SamplingArgs {
-  int iterations = 400;
+  int samples = 400;
+  std::optional<int> legacy_iterations;  // --iterations (deprecated)
   unsigned long long seed = 1;
   int threads = 0;
   std::string weighting = "uniform";

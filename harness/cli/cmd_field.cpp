@@ -11,7 +11,8 @@ namespace randcuts {
 
 void add_field_command(CLI::App& app, Registry& registry) {
   struct Args {
-    std::string mesh, csv, json;
+    std::string mesh, csv;
+    MetaArgs meta;
     MethodArgs method;
     GraphArgs graph;
   };
@@ -21,7 +22,7 @@ void add_field_command(CLI::App& app, Registry& registry) {
   add_method_options(*cmd, a->method, "sdf");
   add_graph_options(*cmd, a->graph);
   cmd->add_option("-o,--output", a->csv, "CSV with header face,value: one row per input face")->required();
-  cmd->add_option("--json", a->json, "write run metadata JSON");
+  add_meta_option(*cmd, a->meta);
   cmd->callback([a, &registry] {
     const OptionValues values = a->method.resolve(registry);
     const MethodInfo& info = registry.get(values.method());
@@ -36,13 +37,13 @@ void add_field_command(CLI::App& app, Registry& registry) {
     }
     write_file_atomic(a->csv, out);
     std::vector<std::pair<std::string, std::string>> outputs = {{"per-face field", a->csv}};
-    if (!a->json.empty()) {
+    if (const std::string meta_path = a->meta.path(); !meta_path.empty()) {
       Json j = provenance_json(command_line(), registry);
       j["command"] = "field";
       j["input"] = mesh_json(m);
       j["method"] = method_json(values);
-      write_json_file(a->json, j);
-      outputs.emplace_back("run metadata", a->json);
+      write_json_file(meta_path, j);
+      outputs.emplace_back("run metadata", meta_path);
     }
     print_outputs(outputs);
   });

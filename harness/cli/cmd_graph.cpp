@@ -11,7 +11,8 @@ namespace randcuts {
 
 void add_graph_command(CLI::App& app, Registry& registry) {
   struct Args {
-    std::string mesh, csv, json;
+    std::string mesh, csv;
+    MetaArgs meta;
     GraphArgs graph;
   };
   auto args = std::make_shared<Args>();
@@ -20,7 +21,7 @@ void add_graph_command(CLI::App& app, Registry& registry) {
   add_graph_options(*cmd, args->graph);
   cmd->add_option("-o,--output", args->csv,
                   "write one CSV row per arc: v0,v1,face0,face1,length,dihedral,weight,cut_cost,traversal_cost");
-  cmd->add_option("--json", args->json, "write run metadata JSON");
+  add_meta_option(*cmd, args->meta);
   cmd->callback([args, &registry] {
     const LoadedMesh m = load_mesh(args->mesh, args->graph.options());
     const DualGraph& g = m.graph;
@@ -39,14 +40,14 @@ void add_graph_command(CLI::App& app, Registry& registry) {
       write_file_atomic(args->csv, dual_graph_csv(g));
       outputs.emplace_back("dual graph arcs", args->csv);
     }
-    if (!args->json.empty()) {
+    if (const std::string meta_path = args->meta.path(); !meta_path.empty()) {
       Json j = provenance_json(command_line(), registry);
       j["command"] = "graph";
       j["input"] = mesh_json(m);
       j["counts"] = {{"concave_arcs", concave}, {"convex_arcs", convex}};
       j["timings_seconds"] = {{"read", m.read_seconds}, {"dual_graph", m.graph_seconds}};
-      write_json_file(args->json, j);
-      outputs.emplace_back("run metadata", args->json);
+      write_json_file(meta_path, j);
+      outputs.emplace_back("run metadata", meta_path);
     }
     print_outputs(outputs);
   });

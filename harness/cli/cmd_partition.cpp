@@ -21,9 +21,10 @@ struct PartitionArgs {
   GraphArgs graph;
   MethodArgs method;
   SamplingArgs sampling;
-  std::string csv, json, ply, convergence;
+  std::string output, partition_csv, ply, convergence;
+  MetaArgs meta;
+  std::string legacy_run_json;  // cuts --run-json (deprecated)
   int top = 10;
-  std::string cuts_json_path;
   int save_samples = 0;
   std::string samples_dir;
 };
@@ -40,8 +41,42 @@ void add_common(CLI::App& cmd, PartitionArgs& a) {
   cmd.add_option("--samples-dir", a.samples_dir, "folder for --save-samples (sample_0000.seg, ...)");
 }
 
+// Output paths after the deprecated spellings are mapped (see cli_common.h).
+struct PartitionOutputs {
+  std::string csv, cuts, meta;
+};
+
+PartitionOutputs resolve_outputs(const PartitionArgs& a, bool with_cuts) {
+  PartitionOutputs o;
+  if (!with_cuts) {
+    o.csv = a.output;
+    o.meta = a.meta.path();
+    return o;
+  }
+  o.cuts = a.output;
+  o.csv = a.partition_csv;
+  o.meta = a.meta.meta;
+  if (!a.meta.legacy_json.empty()) {  // the old form: --json CUTS.json [-o PF.csv]
+    warn_deprecated("cuts --json CUTS.json", "cuts -o CUTS.json");
+    if (!a.partition_csv.empty()) throw InvalidArgumentError("cuts: do not mix --json (deprecated) and --partition-csv");
+    o.cuts = a.meta.legacy_json;
+    if (!a.output.empty()) {
+      warn_deprecated("cuts -o PF.csv together with --json", "--partition-csv PF.csv");
+      o.csv = a.output;
+    }
+  }
+  if (!a.legacy_run_json.empty()) {
+    if (!o.meta.empty()) throw InvalidArgumentError("give --meta only (--run-json is its deprecated spelling)");
+    warn_deprecated("--run-json", "--meta");
+    o.meta = a.legacy_run_json;
+  }
+  if (o.cuts.empty()) throw InvalidArgumentError("cuts: give the output file with -o CUTS.json");
+  return o;
+}
+
 void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
   const auto t0 = Clock::now();
+  const PartitionOutputs paths = resolve_outputs(a, with_cuts);
   const OptionValues values = a.method.resolve(registry);
   PartitionOptions options = a.sampling.options();
   options.track_convergence = !a.convergence.empty();
@@ -50,9 +85,9 @@ void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
   const PartitionResult result = partition_function_of(ctx, registry, values, options, &interrupt_flag());
 
   std::vector<std::pair<std::string, std::string>> outputs;
-  if (!a.csv.empty()) {
-    write_partition_csv(a.csv, m.graph, result.value);
-    outputs.emplace_back("partition function", a.csv);
+  if (!paths.csv.empty()) {
+    write_partition_csv(paths.csv, m.graph, result.value);
+    outputs.emplace_back("partition function", paths.csv);
   }
   if (!a.ply.empty()) {
     ensure_parent_directory(a.ply);
@@ -84,11 +119,11 @@ void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
     doc["method"] = method_json(values);
     doc["sampling"] = sampling_json(options, result);
     doc["cuts"] = cuts;
-    write_json_file(a.cuts_json_path, doc);
-    outputs.emplace_back("most consistent cuts", a.cuts_json_path);
+    write_json_file(paths.cuts, doc);
+    outputs.emplace_back("most consistent cuts", paths.cuts);
   }
   const double total = seconds_since(t0);
-  if (!a.json.empty()) {
+  if (!paths.meta.empty()) {
     Json j = provenance_json(command_line(), registry);
     j["command"] = with_cuts ? "cuts" : "partition";
     j["input"] = mesh_json(m);
@@ -102,8 +137,8 @@ void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
     Json outs = Json::object();
     for (const auto& [what, path] : outputs) outs[what] = path;
     j["outputs"] = outs;
-    write_json_file(a.json, j);
-    outputs.emplace_back("run metadata", a.json);
+    write_json_file(paths.meta, j);
+    outputs.emplace_back("run metadata", paths.meta);
   }
   std::cerr << values.method() << ": " << result.samples_completed << " samples in " << result.seconds << " s ("
             << result.threads << " threads)\n";
@@ -117,17 +152,18 @@ void add_partition_commands(CLI::App& app, Registry& registry) {
   auto pa = std::make_shared<PartitionArgs>();
   auto* partition = app.add_subcommand("partition", "compute the partition function (paper section 4, step 3)");
   add_common(*partition, *pa);
-  partition->add_option("-o,--output", pa->csv, "partition function CSV (v0,v1,value)")->required();
-  partition->add_option("--json", pa->json, "write run metadata JSON");
+  partition->add_option("-o,--output", pa->output, "partition function CSV (v0,v1,value)")->required();
+  add_meta_option(*partition, pa->meta);
   partition->callback([pa, &registry] { run(*pa, false, registry); });
 
   auto ca = std::make_shared<PartitionArgs>();
   auto* cuts = app.add_subcommand("cuts", "rank the most consistent cuts (paper section 4, step 4)");
   add_common(*cuts, *ca);
   cuts->add_option("--top", ca->top, "number of cuts to report (0 = all distinct cuts)")->capture_default_str();
-  cuts->add_option("--json", ca->cuts_json_path, "most consistent cuts JSON (with provenance)")->required();
-  cuts->add_option("-o,--output", ca->csv, "also write the partition function CSV");
-  cuts->add_option("--run-json", ca->json, "write run metadata JSON");
+  cuts->add_option("-o,--output", ca->output, "most consistent cuts JSON (with provenance); required");
+  cuts->add_option("--partition-csv", ca->partition_csv, "also write the partition function CSV");
+  add_meta_option(*cuts, ca->meta);  // its hidden --json is the old spelling of -o here
+  cuts->add_option("--run-json", ca->legacy_run_json, "deprecated spelling of --meta")->group("");
   cuts->callback([ca, &registry] { run(*ca, true, registry); });
 }
 

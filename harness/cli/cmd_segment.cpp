@@ -50,7 +50,8 @@ SegmentPipelineOptions SegmentationArgs::options(const PartitionOptions& samplin
 
 void add_segment_command(CLI::App& app, Registry& registry) {
   struct Args {
-    std::string mesh, seg, ply, json;
+    std::string mesh, seg, ply;
+    MetaArgs meta;
     GraphArgs graph;
     MethodArgs method;
     SamplingArgs sampling;
@@ -65,9 +66,10 @@ void add_segment_command(CLI::App& app, Registry& registry) {
   add_graph_options(*cmd, a->graph);
   cmd->add_option("-o,--output", a->seg, "segmentation (.seg: one label per input face, 0..K-1)")->required();
   cmd->add_option("--ply", a->ply, "PLY with one colour per segment");
-  cmd->add_option("--json", a->json, "write run metadata JSON");
+  add_meta_option(*cmd, a->meta);
   cmd->callback([a, &registry] {
     const auto t0 = Clock::now();
+    const std::string meta_path = a->meta.path();
     const OptionValues values = a->method.resolve(registry);
     const PartitionOptions sampling = a->sampling.options();
     const SegmentPipelineOptions options = a->segmentation.options(sampling, a->graph.options());
@@ -83,7 +85,7 @@ void add_segment_command(CLI::App& app, Registry& registry) {
       write_ply(a->ply, m.mesh, nullptr, &colors);
       outputs.emplace_back("coloured segmentation", a->ply);
     }
-    if (!a->json.empty()) {
+    if (!meta_path.empty()) {
       Json j = provenance_json(command_line(), registry);
       j["command"] = "segment";
       j["input"] = mesh_json(m);
@@ -93,8 +95,8 @@ void add_segment_command(CLI::App& app, Registry& registry) {
       j["segmentation"] = segment_pipeline_json(options, r);
       j["timings_seconds"] = {{"read", m.read_seconds}, {"dual_graph", m.graph_seconds},
                               {"total", seconds_since(t0)}};
-      write_json_file(a->json, j);
-      outputs.emplace_back("run metadata", a->json);
+      write_json_file(meta_path, j);
+      outputs.emplace_back("run metadata", meta_path);
     }
     std::cerr << values.method() << ": " << r.num_segments << " segments"
               << (r.decimated ? " (segmented at " + with_commas(r.working_faces) + " faces)" : "") << "\n";
