@@ -1,6 +1,7 @@
 add_library(randcuts_algorithms OBJECT
   bk_max_flow.cpp
   dual_graph.cpp
+  edge_function_segmentation.cpp
   hierarchical_segmenter.cpp
   kmeans_segmenter.cpp
   max_flow.cpp

@@ -31,7 +31,7 @@ void write_partition_csv(const std::string& path, const DualGraph& graph, const 
   write_file_atomic(path, partition_csv(graph, values));
 }
 
-std::vector<double> read_partition_csv(const std::string& path, const DualGraph& graph) {
+std::vector<double> read_partition_csv(const std::string& path, const DualGraph& graph, MissingEdges missing) {
   const std::string text = read_file(path);
   std::unordered_map<uint64_t, int> arc_of;
   arc_of.reserve(graph.num_arcs() * 2);
@@ -39,6 +39,7 @@ std::vector<double> read_partition_csv(const std::string& path, const DualGraph&
     arc_of[(uint64_t(uint32_t(graph.arc_vertices[a][0])) << 32) | uint32_t(graph.arc_vertices[a][1])] = a;
   }
   std::vector<double> values(graph.num_arcs(), 0.0);
+  std::vector<char> seen(graph.num_arcs(), 0);
   size_t pos = 0;
   int line = 0;
   while (pos < text.size()) {
@@ -74,7 +75,47 @@ std::vector<double> read_partition_csv(const std::string& path, const DualGraph&
       throw FormatError(path + ":" + std::to_string(line) + ": edge (" + std::to_string(v0) + ", " +
                         std::to_string(v1) + ") is not an interior edge of the mesh");
     }
+    if (!(value >= 0.0 && value <= 1.0)) {
+      throw FormatError(path + ":" + std::to_string(line) + ": value " + format_double(value) + " of edge (" +
+                        std::to_string(v0) + ", " + std::to_string(v1) + ") is outside [0, 1]");
+    }
+    if (seen[it->second]) {
+      throw FormatError(path + ":" + std::to_string(line) + ": edge (" + std::to_string(v0) + ", " + std::to_string(v1) +
+                        ") is given twice");
+    }
+    seen[it->second] = 1;
     values[it->second] = value;
+  }
+  if (missing == MissingEdges::Error) {
+    // Arcs that share an edge (duplicate faces) share its row.
+    std::unordered_map<uint64_t, char> edge_seen;
+    for (int a = 0; a < graph.num_arcs(); ++a) {
+      const uint64_t key = (uint64_t(uint32_t(graph.arc_vertices[a][0])) << 32) | uint32_t(graph.arc_vertices[a][1]);
+      edge_seen[key] |= seen[a];
+    }
+    int absent = 0;
+    int first = -1;
+    for (int a = 0; a < graph.num_arcs(); ++a) {
+      const uint64_t key = (uint64_t(uint32_t(graph.arc_vertices[a][0])) << 32) | uint32_t(graph.arc_vertices[a][1]);
+      if (!edge_seen[key]) {
+        ++absent;
+        if (first < 0) first = a;
+      }
+    }
+    if (absent > 0) {
+      throw FormatError(path + ": no value for " + with_commas(absent) + " of the mesh's " + with_commas(graph.num_arcs()) +
+                        " interior edges (first: (" + std::to_string(graph.arc_vertices[first][0]) + ", " +
+                        std::to_string(graph.arc_vertices[first][1]) + "))");
+    }
+  }
+  // A row names an edge; every arc of that edge gets its value.
+  std::unordered_map<uint64_t, double> by_edge;
+  for (int a = 0; a < graph.num_arcs(); ++a) {
+    if (seen[a]) by_edge[(uint64_t(uint32_t(graph.arc_vertices[a][0])) << 32) | uint32_t(graph.arc_vertices[a][1])] = values[a];
+  }
+  for (int a = 0; a < graph.num_arcs(); ++a) {
+    const auto it = by_edge.find((uint64_t(uint32_t(graph.arc_vertices[a][0])) << 32) | uint32_t(graph.arc_vertices[a][1]));
+    if (it != by_edge.end()) values[a] = it->second;
   }
   return values;
 }

@@ -16,9 +16,14 @@ namespace randcuts {
 // vertex indices, value in [0, 1] printed as the shortest exact decimal.
 std::string partition_csv(const DualGraph& graph, const std::vector<double>& values);
 void write_partition_csv(const std::string& path, const DualGraph& graph, const std::vector<double>& values);
-// Reads such a CSV back as one value per arc of `graph`; throws FormatError
-// on a malformed row or an edge that is not an arc of the graph.
-std::vector<double> read_partition_csv(const std::string& path, const DualGraph& graph);
+// Reads such a CSV back as one value per arc of `graph` (any row order).
+// Throws FormatError naming file and line on a malformed row, an edge that is
+// not an interior edge of the mesh, a value outside [0, 1] or an edge given
+// twice. Edges without a row get 0 (MissingEdges::Zero) or make it fail
+// (MissingEdges::Error: an edge function from elsewhere must cover the mesh).
+enum class MissingEdges { Zero, Error };
+std::vector<double> read_partition_csv(const std::string& path, const DualGraph& graph,
+                                       MissingEdges missing = MissingEdges::Zero);
 
 // Convergence CSV: "iteration,max_change,rms_change".
 void write_convergence_csv(const std::string& path, const std::vector<ConvergencePoint>& curve);

@@ -1,7 +1,7 @@
 #include "baselines/concavity.h"
 
 #include "algorithms/errors.h"
-#include "algorithms/hierarchical_segmenter.h"
+#include "algorithms/edge_function_segmentation.h"
 #include "algorithms/registry.h"
 
 #include <algorithm>
@@ -15,17 +15,7 @@ std::vector<double> concavity_edge_function(const DualGraph& graph) {
 }
 
 std::vector<int> segment_from_edge_function(const DualGraph& graph, const std::vector<double>& f, int k) {
-  if (static_cast<int>(f.size()) != graph.num_arcs()) {
-    throw InvalidArgumentError("segment_from_edge_function: expected one value per arc");
-  }
-  DualGraph g = graph;
-  for (int a = 0; a < g.num_arcs(); ++a) g.cut_cost[a] = g.edge_length[a] * std::max(1.0 - f[a], 1e-12);
-  HierarchicalOptions o;
-  o.k = std::max(k, 1);
-  o.r = 0.0;
-  HierarchicalSegmenter greedy(o);
-  Rng unused(0);
-  return greedy.sample(g, unused).labels;
+  return greedy_edge_function_labels(graph, f, k);
 }
 
 MethodInfo concavity_method() {

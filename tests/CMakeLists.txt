@@ -7,6 +7,18 @@ target_compile_definitions(randcuts_test_support PUBLIC
   RANDCUTS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   RANDCUTS_CLI="$<TARGET_FILE:randcuts>")
 
+# Plugins the tests load: the example plugin (examples/plugin, built here from
+# the same source the out-of-tree test builds against the installed package)
+# and bad plugins, one per failure the loader must report.
+set(RANDCUTS_TEST_PLUGINS missing_entry_point wrong_abi duplicate_name throws edge_function)
+foreach(p ${RANDCUTS_TEST_PLUGINS})
+  add_library(test_plugin_${p} MODULE plugins/${p}.cpp)
+  target_link_libraries(test_plugin_${p} PRIVATE randcuts_library)
+endforeach()
+add_library(test_plugin_voronoi MODULE ${PROJECT_SOURCE_DIR}/examples/plugin/voronoi_plugin.cpp)
+target_link_libraries(test_plugin_voronoi PRIVATE randcuts_library)
+set_target_properties(test_plugin_voronoi PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
 set(RANDCUTS_TESTS
   test_mesh_io
   test_dual_graph
@@ -20,6 +32,8 @@ set(RANDCUTS_TESTS
   test_eval
   test_baselines
   test_experiments
+  test_plugins
+  test_outside_results
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -42,3 +56,18 @@ add_test(NAME experiments.default_size
           ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_default_experiments.py
           ${CMAKE_BINARY_DIR}/ci-experiments)
 set_tests_properties(experiments.default_size PROPERTIES TIMEOUT 1500)
+
+add_dependencies(test_plugins test_plugin_voronoi)
+foreach(p ${RANDCUTS_TEST_PLUGINS})
+  add_dependencies(test_plugins test_plugin_${p})
+endforeach()
+target_compile_definitions(test_plugins PRIVATE RANDCUTS_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:test_plugin_voronoi>")
+
+# The installed package: cmake --install into a scratch prefix, the example
+# plugin and the example library program built out of tree against it with
+# find_package, then run through list/partition/segment/eval/experiment.
+add_test(NAME package.installed_plugin_out_of_tree
+  COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/package/test_installed_package.py
+          --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR} --cmake ${CMAKE_COMMAND}
+          --work ${PROJECT_BINARY_DIR}/package-test)
+set_tests_properties(package.installed_plugin_out_of_tree PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)

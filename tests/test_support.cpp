@@ -60,12 +60,12 @@ void PsbTest::SetUp() {
   if (psb_.empty()) GTEST_SKIP() << "PSB data not found: set RANDCUTS_DATA_DIR or RANDCUTS_PSB_DIR (scripts/prepare-data.sh)";
 }
 
-CliResult run_cli(const std::string& args) {
+CliResult run_cli(const std::string& args, const std::string& env) {
   const char* cli = std::getenv("RANDCUTS_CLI");
   const std::string binary = cli ? cli : RANDCUTS_CLI;
   const std::string dir = temp_dir("cli-capture");
   const std::string out_path = dir + "/out.txt", err_path = dir + "/err.txt";
-  const std::string cmd = "'" + binary + "' " + args + " >'" + out_path + "' 2>'" + err_path + "'";
+  const std::string cmd = (env.empty() ? "" : "env " + env + " ") + "'" + binary + "' " + args + " >'" + out_path + "' 2>'" + err_path + "'";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -28,8 +28,9 @@ struct CliResult {
   int exit_code = -1;
   std::string out, err;
 };
-// Runs the randcuts binary with `args` (a shell-quoted argument string).
-CliResult run_cli(const std::string& args);
+// Runs the randcuts binary with `args` (a shell-quoted argument string);
+// `env` (optional, shell syntax "NAME='value' ...") sets its environment.
+CliResult run_cli(const std::string& args, const std::string& env = "");
 
 // Tests on the benchmark's development half: skipped, with a message, without it.
 class PsbTest : public ::testing::Test {

@@ -1,3 +1,4 @@
+#include "algorithms/edge_function_segmentation.h"
 #include "algorithms/errors.h"
 #include "algorithms/parallel.h"
 #include "algorithms/mesh_io.h"
@@ -24,6 +25,8 @@ struct PartitionArgs {
   std::string output, partition_csv, ply, convergence;
   MetaArgs meta;
   std::string legacy_run_json;  // cuts --run-json (deprecated)
+  std::string edge_function;    // cuts --edge-function
+  bool method_given = false;
   int top = 10;
   int save_samples = 0;
   std::string samples_dir;
@@ -74,9 +77,53 @@ PartitionOutputs resolve_outputs(const PartitionArgs& a, bool with_cuts) {
   return o;
 }
 
+// `cuts --edge-function F.csv`: candidate cuts of a fixed function, ranked
+// (algorithms/edge_function_segmentation.h).
+void rank_fixed_function(const PartitionArgs& a, const PartitionOutputs& paths, const Registry& registry,
+                         Clock::time_point t0) {
+  const LoadedMesh m = load_mesh(a.mesh, a.graph.options());
+  const std::vector<double> f = read_partition_csv(a.edge_function, m.graph, MissingEdges::Error);
+  const auto ts = Clock::now();
+  const std::vector<ConsistentCut> cuts = edge_function_cuts(m.graph, f, a.top);
+  const double seconds = seconds_since(ts);
+  std::vector<std::pair<std::string, std::string>> outputs;
+  const Json source = {{"path", a.edge_function}, {"sha256", sha256_file(a.edge_function)}};
+  const std::string candidates =
+      "boundaries of the segments of the greedy area-normalized-cut hierarchy (cut cost length x (1 - value)) at "
+      "K = 2..20; multiplicity = levels containing the cut, first_sample = the first such K";
+  Json doc = provenance_json(command_line(), registry);
+  doc["input"] = {{"path", m.path}, {"sha256", m.sha256}};
+  doc["edge_function"] = source;
+  doc["candidates"] = candidates;
+  doc["cuts"] = cuts_json(m.graph, cuts);
+  write_json_file(paths.cuts, doc);
+  outputs.emplace_back("most consistent cuts", paths.cuts);
+  if (!paths.csv.empty()) {
+    write_partition_csv(paths.csv, m.graph, f);
+    outputs.emplace_back("edge function", paths.csv);
+  }
+  if (!paths.meta.empty()) {
+    Json j = provenance_json(command_line(), registry);
+    j["command"] = "cuts";
+    j["input"] = mesh_json(m);
+    j["edge_function"] = source;
+    j["candidates"] = candidates;
+    j["timings_seconds"] = {{"read", m.read_seconds}, {"dual_graph", m.graph_seconds}, {"ranking", seconds},
+                            {"total", seconds_since(t0)}};
+    write_json_file(paths.meta, j);
+    outputs.emplace_back("run metadata", paths.meta);
+  }
+  print_outputs(outputs);
+}
+
 void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
   const auto t0 = Clock::now();
   const PartitionOutputs paths = resolve_outputs(a, with_cuts);
+  if (!a.edge_function.empty()) {
+    if (a.method_given) throw InvalidArgumentError("give either -m/--method or --edge-function");
+    rank_fixed_function(a, paths, registry, t0);
+    return;
+  }
   const OptionValues values = a.method.resolve(registry);
   PartitionOptions options = a.sampling.options();
   options.track_convergence = !a.convergence.empty();
@@ -164,7 +211,13 @@ void add_partition_commands(CLI::App& app, Registry& registry) {
   cuts->add_option("--partition-csv", ca->partition_csv, "also write the partition function CSV");
   add_meta_option(*cuts, ca->meta);  // its hidden --json is the old spelling of -o here
   cuts->add_option("--run-json", ca->legacy_run_json, "deprecated spelling of --meta")->group("");
-  cuts->callback([ca, &registry] { run(*ca, true, registry); });
+  cuts->add_option("--edge-function", ca->edge_function,
+                   "rank candidate cuts of a given per-edge function (CSV v0,v1,value) instead of sampling");
+  auto* method_option = cuts->get_option("--method");
+  cuts->callback([ca, &registry, method_option] {
+    ca->method_given = method_option->count() > 0;
+    run(*ca, true, registry);
+  });
 }
 
 }  // namespace randcuts

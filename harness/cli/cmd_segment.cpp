@@ -1,3 +1,4 @@
+#include "algorithms/edge_function_segmentation.h"
 #include "algorithms/errors.h"
 #include "algorithms/mesh_io.h"
 #include "algorithms/parallel.h"
@@ -48,15 +49,63 @@ SegmentPipelineOptions SegmentationArgs::options(const PartitionOptions& samplin
   return o;
 }
 
-void add_segment_command(CLI::App& app, Registry& registry) {
-  struct Args {
-    std::string mesh, seg, ply;
+namespace {
+struct SegmentArgs {
+    std::string mesh, seg, ply, edge_function;
     MetaArgs meta;
     GraphArgs graph;
     MethodArgs method;
     SamplingArgs sampling;
     SegmentationArgs segmentation;
-  };
+};
+
+// `segment --edge-function F.csv`: the fixed-function driver (algorithms/edge_function_segmentation.h).
+void segment_fixed_function(const SegmentArgs& a, const Registry& registry, const std::string& meta_path,
+                            Clock::time_point t0) {
+  const SegmentPipelineOptions pipeline = a.segmentation.options(PartitionOptions{}, a.graph.options());
+  const LoadedMesh m = load_mesh(a.mesh, a.graph.options());
+  const std::vector<double> f = read_partition_csv(a.edge_function, m.graph, MissingEdges::Error);
+  EdgeFunctionSegmentationOptions o;
+  o.num_segments = pipeline.num_segments;
+  o.max_segments = pipeline.max_segments;
+  o.auto_rule = pipeline.auto_rule;
+  const auto ts = Clock::now();
+  const EdgeFunctionSegmentationResult r = segment_edge_function(m.graph, f, o);
+  const double seconds = seconds_since(ts);
+  const std::vector<int> face_labels = labels_per_face(m.graph, r.labels);
+  std::vector<std::pair<std::string, std::string>> outputs;
+  ensure_parent_directory(a.seg);
+  write_seg(a.seg, face_labels);
+  outputs.emplace_back("segmentation", a.seg);
+  if (!a.ply.empty()) {
+    ensure_parent_directory(a.ply);
+    const FaceColors colors = segmentation_face_colors(face_labels);
+    write_ply(a.ply, m.mesh, nullptr, &colors);
+    outputs.emplace_back("coloured segmentation", a.ply);
+  }
+  if (!meta_path.empty()) {
+    Json j = provenance_json(command_line(), registry);
+    j["command"] = "segment";
+    j["input"] = mesh_json(m);
+    j["edge_function"] = {{"path", a.edge_function}, {"sha256", sha256_file(a.edge_function)}};
+    j["segmentation"] = {{"driver", "greedy area-normalized cut, cut cost = edge length x (1 - value), full resolution"},
+                         {"requested_segments", o.num_segments == 0 ? Json("auto") : Json(o.num_segments)},
+                         {"max_segments", o.max_segments},
+                         {"auto_rule", {{"cost_growth", o.auto_rule.cost_growth}}},
+                         {"segments", r.num_segments},
+                         {"cost_by_segments", r.cost_by_segments}};
+    j["timings_seconds"] = {{"read", m.read_seconds}, {"dual_graph", m.graph_seconds}, {"segmentation", seconds},
+                            {"total", seconds_since(t0)}};
+    write_json_file(meta_path, j);
+    outputs.emplace_back("run metadata", meta_path);
+  }
+  std::cerr << "edge function: " << r.num_segments << " segments\n";
+  print_outputs(outputs);
+}
+}  // namespace
+
+void add_segment_command(CLI::App& app, Registry& registry) {
+  using Args = SegmentArgs;
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("segment", "segment a mesh with the most consistent cuts (paper section 7.2)");
   cmd->add_option("mesh", a->mesh, "mesh file")->required();
@@ -67,9 +116,18 @@ void add_segment_command(CLI::App& app, Registry& registry) {
   cmd->add_option("-o,--output", a->seg, "segmentation (.seg: one label per input face, 0..K-1)")->required();
   cmd->add_option("--ply", a->ply, "PLY with one colour per segment");
   add_meta_option(*cmd, a->meta);
-  cmd->callback([a, &registry] {
+  auto* method_option = cmd->get_option("--method");
+  cmd->add_option("--edge-function", a->edge_function,
+                  "segment a given per-edge function (CSV v0,v1,value, one row per interior edge) instead of sampling: "
+                  "greedy area-normalized-cut clustering with cut cost length x (1 - value), at full resolution");
+  cmd->callback([a, &registry, method_option] {
     const auto t0 = Clock::now();
     const std::string meta_path = a->meta.path();
+    if (!a->edge_function.empty()) {
+      if (method_option->count() > 0) throw InvalidArgumentError("give either -m/--method or --edge-function");
+      segment_fixed_function(*a, registry, meta_path, t0);
+      return;
+    }
     const OptionValues values = a->method.resolve(registry);
     const PartitionOptions sampling = a->sampling.options();
     const SegmentPipelineOptions options = a->segmentation.options(sampling, a->graph.options());

@@ -1,0 +1,6 @@
+// Bad plugin fixture: throws while registering.
+#include "algorithms/plugin.h"
+
+#include <stdexcept>
+
+RANDCUTS_PLUGIN(registry) { throw std::runtime_error("cannot find my model weights"); }

@@ -1,0 +1,154 @@
+// Results computed outside randcuts: fixed per-edge functions segmented and
+// their cuts ranked (--edge-function), with every error case of the file.
+#include "algorithms/edge_function_segmentation.h"
+#include "algorithms/errors.h"
+#include "algorithms/mesh_io.h"
+#include "algorithms/outputs.h"
+#include "algorithms/pipeline.h"
+#include "algorithms/provenance.h"
+#include "datasets/psb.h"
+#include "datasets/synthetic_shapes.h"
+#include "tests/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+namespace randcuts {
+namespace {
+
+std::string format_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const FormatError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(EdgeFunction, GreedyDriverCutsWhereTheFunctionIsHigh) {
+  const DualGraph g = build_dual_graph(make_voxel_creature(2).mesh);
+  // f = 1 on the arcs between two halves split by x, 0 elsewhere.
+  std::vector<double> f(g.num_arcs(), 0.0);
+  double xmin = 1e30, xmax = -1e30;
+  for (const auto& c : g.node_centroid) xmin = std::min(xmin, c.x()), xmax = std::max(xmax, c.x());
+  const double split = 0.5 * (xmin + xmax);
+  for (int a = 0; a < g.num_arcs(); ++a) {
+    const bool left0 = g.node_centroid[g.arc_nodes[a][0]].x() < split, left1 = g.node_centroid[g.arc_nodes[a][1]].x() < split;
+    if (left0 != left1) f[a] = 1.0;
+  }
+  EdgeFunctionSegmentationOptions o;
+  o.num_segments = 2;
+  const EdgeFunctionSegmentationResult r = segment_edge_function(g, f, o);
+  ASSERT_EQ(r.num_segments, 2);
+  const bool zero_left = g.node_centroid[0].x() < split;
+  for (int u = 0; u < g.num_nodes(); ++u) {
+    const bool left = g.node_centroid[u].x() < split;
+    EXPECT_EQ(r.labels[u] == r.labels[0], left == zero_left) << "face " << u << " is on the wrong side of the marked cut";
+  }
+  // The best-ranked cut is exactly the marked one, with consistency 1.
+  const std::vector<ConsistentCut> cuts = edge_function_cuts(g, f, 3);
+  ASSERT_FALSE(cuts.empty());
+  EXPECT_DOUBLE_EQ(cuts[0].consistency, 1.0);
+  std::vector<int> marked;
+  for (int a = 0; a < g.num_arcs(); ++a) {
+    if (f[a] == 1.0) marked.push_back(a);
+  }
+  EXPECT_EQ(cuts[0].arcs, marked);
+  for (size_t i = 1; i < cuts.size(); ++i) EXPECT_GE(cuts[i - 1].consistency, cuts[i].consistency);
+  // Out-of-range values are rejected.
+  f[0] = 1.5;
+  EXPECT_THROW(segment_edge_function(g, f, o), InvalidArgumentError);
+}
+
+TEST(EdgeFunction, AutomaticCountReadsTheGreedyHierarchyTopDown) {
+  const DualGraph g = build_dual_graph(make_voxel_creature(2).mesh);
+  std::vector<double> f(g.num_arcs());
+  for (int a = 0; a < g.num_arcs(); ++a) f[a] = 1.0 - g.concavity_weight[a];
+  EdgeFunctionSegmentationOptions o;  // automatic
+  o.max_segments = 12;
+  const EdgeFunctionSegmentationResult r = segment_edge_function(g, f, o);
+  EXPECT_TRUE(r.automatic);
+  EXPECT_GE(r.num_segments, 2);
+  EXPECT_LE(r.num_segments, 12);
+  EXPECT_GE(r.cost_by_segments.size(), 2u);
+  for (size_t i = 1; i < r.cost_by_segments.size(); ++i) EXPECT_GT(r.cost_by_segments[i], r.cost_by_segments[i - 1]);
+  // A fixed K takes the same greedy hierarchy's level.
+  o.num_segments = r.num_segments;
+  EXPECT_EQ(segment_edge_function(g, f, o).labels, r.labels);
+}
+
+TEST(EdgeFunction, CsvErrorsNameFileLineAndProblem) {
+  const std::string dir = test::temp_dir("edge-function-errors");
+  const TriangleMesh mesh = make_voxel_creature(2).mesh;
+  const DualGraph g = build_dual_graph(mesh);
+  const std::string good = dir + "/good.csv";
+  std::vector<double> f(g.num_arcs(), 0.25);
+  write_partition_csv(good, g, f);
+  EXPECT_EQ(read_partition_csv(good, g, MissingEdges::Error), f);
+  const std::string text = read_file(good);
+  const std::string first_row = text.substr(text.find('\n') + 1, text.find('\n', text.find('\n') + 1) - text.find('\n'));
+  auto write = [&](const std::string& name, const std::string& content) {
+    write_file_atomic(dir + "/" + name, content);
+    return dir + "/" + name;
+  };
+  const std::string v = std::to_string(g.arc_vertices[0][0]) + "," + std::to_string(g.arc_vertices[0][1]);
+  EXPECT_EQ(format_error([&] { read_partition_csv(write("header.csv", "a,b,c\n"), g); }),
+            dir + "/header.csv:1: expected the header 'v0,v1,value'");
+  EXPECT_EQ(format_error([&] { read_partition_csv(write("row.csv", "v0,v1,value\n" + v + ",x\n"), g); }),
+            dir + "/row.csv:2: expected 'v0,v1,value'");
+  EXPECT_EQ(format_error([&] { read_partition_csv(write("range.csv", "v0,v1,value\n" + v + ",1.5\n"), g); }),
+            dir + "/range.csv:2: value 1.5 of edge (" + std::to_string(g.arc_vertices[0][0]) + ", " +
+                std::to_string(g.arc_vertices[0][1]) + ") is outside [0, 1]");
+  EXPECT_EQ(format_error([&] { read_partition_csv(write("twice.csv", "v0,v1,value\n" + v + ",0.5\n" + v + ",0.5\n"), g); }),
+            dir + "/twice.csv:3: edge (" + std::to_string(g.arc_vertices[0][0]) + ", " +
+                std::to_string(g.arc_vertices[0][1]) + ") is given twice");
+  EXPECT_EQ(format_error([&] { read_partition_csv(write("boundary.csv", "v0,v1,value\n0,999999,0.5\n"), g); }),
+            dir + "/boundary.csv:2: edge (0, 999999) is not an interior edge of the mesh");
+  const std::string partial = write("partial.csv", "v0,v1,value\n" + v + ",0.5\n");
+  EXPECT_NO_THROW(read_partition_csv(partial, g));  // missing rows read as 0 ...
+  EXPECT_NE(format_error([&] { read_partition_csv(partial, g, MissingEdges::Error); })  // ... unless required
+                .find(dir + "/partial.csv: no value for "),
+            std::string::npos);
+}
+
+TEST(EdgeFunction, SegmentAndCutsFromTheCommandLine) {
+  const std::string dir = test::temp_dir("edge-function-cli");
+  const std::string mesh = dir + "/creature.off";
+  write_off(mesh, make_voxel_creature(2).mesh);
+  auto r = test::run_cli("partition '" + mesh + "' -n 60 -o '" + dir + "/pf.csv'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_cli("segment '" + mesh + "' --edge-function '" + dir + "/pf.csv' -k 4 -o '" + dir + "/s.seg' --meta '" +
+                    dir + "/s.json'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<int> labels = read_seg(dir + "/s.seg");
+  EXPECT_EQ(std::set<int>(labels.begin(), labels.end()).size(), 4u);
+  const Json meta = Json::parse(read_file(dir + "/s.json"));
+  EXPECT_EQ(meta["edge_function"]["sha256"], sha256_file(dir + "/pf.csv"));
+  EXPECT_EQ(meta["segmentation"]["segments"], 4);
+  r = test::run_cli("segment '" + mesh + "' --edge-function '" + dir + "/pf.csv' -o '" + dir + "/auto.seg'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_cli("cuts '" + mesh + "' --edge-function '" + dir + "/pf.csv' --top 5 -o '" + dir + "/cuts.json'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json cuts = Json::parse(read_file(dir + "/cuts.json"));
+  ASSERT_EQ(cuts["cuts"].size(), 5u);
+  EXPECT_GE(cuts["cuts"][0]["consistency"].get<double>(), cuts["cuts"][4]["consistency"].get<double>());
+  EXPECT_TRUE(cuts.contains("edge_function"));
+  // Errors: -m together with --edge-function, a file that does not cover the mesh, a missing file.
+  r = test::run_cli("segment '" + mesh + "' -m kmeans --edge-function '" + dir + "/pf.csv' -o '" + dir + "/x.seg'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("give either -m/--method or --edge-function"), std::string::npos) << r.err;
+  const std::string text = read_file(dir + "/pf.csv");
+  write_file_atomic(dir + "/short.csv", text.substr(0, text.find('\n', text.find('\n') + 1) + 1));
+  r = test::run_cli("segment '" + mesh + "' --edge-function '" + dir + "/short.csv' -k 3 -o '" + dir + "/x.seg'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("short.csv: no value for"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.seg"));
+  r = test::run_cli("cuts '" + mesh + "' --edge-function '" + dir + "/absent.csv' -o '" + dir + "/c.json'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("absent.csv"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace randcuts
