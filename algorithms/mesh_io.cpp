@@ -215,6 +215,10 @@ TriangleMesh read_off_binary(const std::string& buffer, size_t offset, const std
   for (int32_t f = 0; f < nf; ++f) {
     const int32_t n = in.read<int32_t>("a face");
     if (n < 3) throw InvalidMeshError(name + ": face " + with_commas(f) + " has " + std::to_string(n) + " vertices; a face needs at least 3");
+    if (static_cast<size_t>(n) * 4 > in.remaining()) {
+      throw FormatError(name + ": face " + with_commas(f) + " declares " + with_commas(n) +
+                        " vertices but the file is too short for them (truncated file?)");
+    }
     poly.resize(n);
     for (int32_t k = 0; k < n; ++k) {
       const int32_t idx = in.read<int32_t>("a face");
@@ -296,7 +300,7 @@ TriangleMesh read_off(const std::string& buffer, const std::string& name) {
     }
     const long long n = in.to_int(in.token_in_line(), "the vertex count of face " + with_commas(f));
     if (n < 3) in.fail_mesh("face " + with_commas(f) + " has " + std::to_string(n) + " vertices; a face needs at least 3");
-    poly.resize(static_cast<size_t>(n));
+    poly.clear();  // grows with the indices actually present, never to the declared count
     for (long long k = 0; k < n; ++k) {
       const std::string_view t = in.token_in_line();
       if (t.empty()) {
@@ -307,7 +311,7 @@ TriangleMesh read_off(const std::string& buffer, const std::string& name) {
         in.fail_mesh("face " + with_commas(f) + " refers to vertex " + with_commas(idx) + " but the file has " +
                      with_commas(nv) + " vertices");
       }
-      poly[static_cast<size_t>(k)] = static_cast<int>(idx);
+      poly.push_back(static_cast<int>(idx));
     }
     add_polygon(mesh, poly);
     in.next_line();  // optional face colour

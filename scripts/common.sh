@@ -41,8 +41,12 @@ build_project() {
   if [ ! -f "$RANDCUTS_BUILD/CMakeCache.txt" ] || [ "$preset" != release ]; then
     cmake --preset "$preset" -S "$RANDCUTS_ROOT" >/dev/null
   fi
-  cmake --build --preset "$preset" -j "$(nproc)" | grep -v -E '^\[ *[0-9]+%\]' || true
-  test -x "$RANDCUTS_BUILD/bin/randcuts" || { log "build failed"; exit 1; }
+  # The progress lines are dropped; a failing build fails the script (pipefail
+  # carries cmake's status; grep finding nothing to print is not an error).
+  if ! cmake --build --preset "$preset" -j "$(nproc)" 2>&1 | { grep -v -E '^\[ *[0-9]+%\]' || true; }; then
+    log "build failed"
+    exit 1
+  fi
 }
 
 # Extracts the evaluation archives (read-only, not redistributable) into

@@ -50,12 +50,22 @@ endif()
 add_test(NAME reports.scripts
   COMMAND ${RANDCUTS_SYSTEM_PYTHON} -m unittest tests/python/test_reports.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-# Every experiment at its default size (the data-dependent parts skip without the data).
-add_test(NAME experiments.default_size
-  COMMAND ${CMAKE_COMMAND} -E env RANDCUTS_CLI=$<TARGET_FILE:randcuts>
-          ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_default_experiments.py
-          ${CMAKE_BINARY_DIR}/ci-experiments)
-set_tests_properties(experiments.default_size PROPERTIES TIMEOUT 1500)
+# Every experiment at its default size, one test each (SKIPPED when the data it
+# needs is absent), then the stability table from all of them.
+set(RANDCUTS_DEFAULT_EXPERIMENTS convergence timing noise tessellation pose intra-class randomization)
+foreach(e ${RANDCUTS_DEFAULT_EXPERIMENTS})
+  add_test(NAME experiments.default_size.${e}
+    COMMAND ${CMAKE_COMMAND} -E env RANDCUTS_CLI=$<TARGET_FILE:randcuts>
+            ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_default_experiments.py
+            ${e} ${PROJECT_BINARY_DIR}/ci-experiments)
+  set_tests_properties(experiments.default_size.${e} PROPERTIES TIMEOUT 1500 SKIP_RETURN_CODE 77
+                       FIXTURES_SETUP default_experiments)
+endforeach()
+add_test(NAME experiments.default_size.stability_table
+  COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_default_experiments.py
+          --table ${PROJECT_BINARY_DIR}/ci-experiments)
+set_tests_properties(experiments.default_size.stability_table PROPERTIES SKIP_RETURN_CODE 77
+                     FIXTURES_REQUIRED default_experiments)
 
 add_dependencies(test_plugins test_plugin_voronoi)
 foreach(p ${RANDCUTS_TEST_PLUGINS})

@@ -29,7 +29,8 @@ std::string creature_file(const std::string& dir, int subdivisions = 2) {
   return path;
 }
 
-const char* kSubcommands[] = {"info", "list", "graph", "partition", "cuts", "segment", "run", "compare"};
+const char* kSubcommands[] = {"info",  "list",    "graph", "partition", "cuts",      "segment",
+                              "run",   "compare", "field", "transform", "eval",      "experiment"};
 
 TEST(Cli, EverySubcommandHasHelp) {
   EXPECT_EQ(run_cli("--help").exit_code, 0);
@@ -59,8 +60,11 @@ TEST(Cli, BadInputIsOneLineNamingTheFile) {
   EXPECT_EQ(r.err, "randcuts: error: option s=abc of method 'mincut' is not a finite number\n");
   r = run_cli("partition '" + good + "' -n 0 -o /dev/null");
   EXPECT_EQ(r.exit_code, 2);
-  r = run_cli("partition '" + good + "'");  // missing -o
-  EXPECT_NE(r.exit_code, 0);
+  r = run_cli("partition '" + good + "'");  // missing -o: a usage error is an input error too
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--output is required"), std::string::npos) << r.err;
+  r = run_cli("partition '" + good + "' -o /dev/null --no-such-flag");
+  EXPECT_EQ(r.exit_code, 2);
 }
 
 TEST(Cli, InfoPrintsTheSummaryLine) {

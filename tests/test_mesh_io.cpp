@@ -7,6 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -50,7 +55,56 @@ const std::vector<BadFile> kBadFiles = {
      ": binary STL header declares 12 triangles (684 bytes) but the file has 664 bytes"},
     {"truncated_ascii.stl", Kind::Format, ":6: file ends inside facet 0 (truncated file?)"},
     {"mesh.xyz", Kind::Format, ": unknown mesh file extension 'xyz' (expected .off, .obj, .ply or .stl)"},
+    // Hostile headers (a few bytes declaring 2^31 - 1 items); see HostileHeadersFailWithoutAllocating.
+    {"hostile_counts.off", Kind::Format, ":4: file ends after 1 of 2,147,483,647 vertices (truncated file?)"},
+    {"hostile_face.off", Kind::Format, ":6: face 0 declares 2147483647 vertices but lists 3"},
+    {"hostile_counts_binary.off", Kind::Format,
+     ": header declares 2,147,483,647 vertices but the file is too short for them (truncated file?)"},
+    {"hostile_face_binary.off", Kind::Format,
+     ": face 0 declares 2,147,483,647 vertices but the file is too short for them (truncated file?)"},
+    {"hostile_counts_ascii.ply", Kind::Format, ":11: file ends after 1 of 2,147,483,647 vertex elements (truncated file?)"},
+    {"hostile_counts_binary.ply", Kind::Format, ": file ends inside a vertex (truncated file?)"},
+    {"hostile_list.ply", Kind::Format, ": file ends inside a face (truncated file?)"},
+    {"hostile_triangles.stl", Kind::Format,
+     ": binary STL header declares 4,294,967,295 triangles (214,748,364,834 bytes) but the file has 84 bytes"},
 };
+
+// Reads `path` in a child process limited to 256 MB of address space: a
+// reader that allocated for a declared count of 2^31 items would die of
+// bad_alloc (or take seconds) instead of raising its format error at once.
+TEST(MeshIo, HostileHeadersFailWithoutAllocating) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "address-space limits do not apply under AddressSanitizer (it reserves terabytes)";
+#else
+  for (const auto& bad : kBadFiles) {
+    if (bad.file.rfind("hostile_", 0) != 0) continue;
+    const std::string path = corpus(bad.file);
+    const auto start = std::chrono::steady_clock::now();
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      rlimit limit{256u << 20, 256u << 20};
+      setrlimit(RLIMIT_AS, &limit);
+      try {
+        read_mesh(path);
+        _exit(10);  // read without an error
+      } catch (const FormatError&) {
+        _exit(0);
+      } catch (const std::bad_alloc&) {
+        _exit(11);
+      } catch (...) {
+        _exit(12);
+      }
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_TRUE(WIFEXITED(status)) << bad.file << " crashed";
+    EXPECT_EQ(WEXITSTATUS(status), 0) << bad.file << " (10: no error, 11: out of memory, 12: other exception)";
+    EXPECT_LT(seconds, 1.0) << bad.file;
+  }
+#endif
+}
 
 TEST(MeshIo, MalformedFilesRaiseTheirExactError) {
   for (const auto& bad : kBadFiles) {

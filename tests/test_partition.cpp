@@ -206,20 +206,78 @@ TEST(PartitionFunction, ConvergenceCurveEndsAtZero) {
 }
 
 TEST(PartitionFunction, ScoreWeightingFavoursCheapCuts) {
-  const DualGraph g = build_dual_graph(make_dumbbell(40, 16));
+  // Samples alternate between a cheap cut (across the dumbbell's thin tube,
+  // z = 0) and an expensive one (across a sphere at its widest). Uniform
+  // weights give both cuts P = 1/2; score weights (1 / normalized cut) must
+  // raise the cheap cut above 1/2 and lower the expensive one below, by
+  // exactly the ratio of their scores.
+  const TriangleMesh mesh = make_dumbbell(60, 24);
+  const DualGraph g = build_dual_graph(mesh);
+  const double sphere_middle = 2.0;  // the unit spheres are centred at z = +-2
+  struct Alternating final : Segmenter {
+    double expensive_z = 0;
+    Segmentation sample(const DualGraph& graph, Rng& rng) override {
+      const bool cheap = (uniform_index(rng, 2) == 0);
+      Segmentation s;
+      s.labels.resize(graph.num_nodes());
+      for (int u = 0; u < graph.num_nodes(); ++u) {
+        s.labels[u] = graph.node_centroid[u].z() < (cheap ? 0.0 : expensive_z) ? 0 : 1;
+      }
+      s.num_segments = 2;
+      s.score = normalized_cut_score(graph, s.labels, 2);
+      return s;
+    }
+  };
+  const SegmenterFactory factory = [&] {
+    auto a = std::make_unique<Alternating>();
+    a->expensive_z = sphere_middle;
+    return a;
+  };
   PartitionOptions o;
-  o.samples = 60;
+  o.samples = 200;
+  o.weighting = SampleWeighting::Uniform;
+  const PartitionResult uniform = compute_partition_function(g, factory, o);
   o.weighting = SampleWeighting::Score;
-  const PartitionResult r = compute_partition_function(g, mincut_factory(), o);
-  for (size_t i = 0; i < r.samples.size(); ++i) {
-    if (!r.samples[i].cut_arcs.empty()) {
-      EXPECT_DOUBLE_EQ(r.sample_weight[i], 1.0 / r.samples[i].score);
+  const PartitionResult scored = compute_partition_function(g, factory, o);
+  ASSERT_EQ(uniform.samples.size(), scored.samples.size());
+  double cheap_score = 0, expensive_score = 0;
+  int cheap_count = 0;
+  for (const CutSample& c : scored.samples) {
+    ASSERT_FALSE(c.cut_arcs.empty());
+    const bool cheap = std::abs(0.5 * (mesh.vertices[g.arc_vertices[c.cut_arcs[0]][0]].z() +
+                                       mesh.vertices[g.arc_vertices[c.cut_arcs[0]][1]].z())) < 0.5 * sphere_middle;
+    (cheap ? cheap_score : expensive_score) = c.score;
+    cheap_count += cheap;
+  }
+  ASSERT_GT(cheap_count, 50);
+  ASSERT_LT(cheap_count, 150);
+  ASSERT_GT(cheap_score, 0);
+  ASSERT_LT(cheap_score, expensive_score) << "the tube cut must be the cheaper one";
+  for (size_t i = 0; i < scored.samples.size(); ++i) {
+    EXPECT_DOUBLE_EQ(scored.sample_weight[i], 1.0 / scored.samples[i].score);
+  }
+  const double w_cheap = cheap_count / cheap_score;
+  const double w_expensive = (static_cast<double>(o.samples) - cheap_count) / expensive_score;
+  const double frac = static_cast<double>(cheap_count) / o.samples;
+  int cheap_arcs = 0, expensive_arcs = 0;
+  for (int a = 0; a < g.num_arcs(); ++a) {
+    if (uniform.value[a] == 0.0) continue;
+    const bool cheap = arc_abs_z(mesh, g, a) < 0.5 * sphere_middle;
+    // Uniform: the fraction of samples that made this cut.
+    EXPECT_NEAR(uniform.value[a], cheap ? frac : 1.0 - frac, 1e-12);
+    // Score: weighted towards the cheap cut.
+    const double want = (cheap ? w_cheap : w_expensive) / (w_cheap + w_expensive);
+    EXPECT_NEAR(scored.value[a], want, 1e-12);
+    if (cheap) {
+      EXPECT_GT(scored.value[a], uniform.value[a]) << "the cheap cut must gain weight";
+      ++cheap_arcs;
+    } else {
+      EXPECT_LT(scored.value[a], uniform.value[a]) << "the expensive cut must lose weight";
+      ++expensive_arcs;
     }
   }
-  for (double v : r.value) {
-    EXPECT_GE(v, 0.0);
-    EXPECT_LE(v, 1.0);
-  }
+  EXPECT_GT(cheap_arcs, 0);
+  EXPECT_GT(expensive_arcs, 0);
   EXPECT_THROW(parse_sample_weighting("nope"), InvalidArgumentError);
 }
 

@@ -94,7 +94,8 @@ int run_cli(int argc, char** argv, Registry& registry) {
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-      return app.exit(e);
+      // --help/--version exit 0; every usage error is an input error: exit 2.
+      return app.exit(e) == 0 ? 0 : 2;
     }
     return command_exit_code();
   });

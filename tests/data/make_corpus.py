@@ -119,6 +119,23 @@ def main():
     binary_off += b"".join(struct.pack(">4ii", 3, *f, 0) for f in TETRA_T)
     write("tetra_binary.off", binary_off, "wb")
 
+    # Hostile headers: a few bytes that declare 2^31 - 1 (or 2^32 - 1) items.
+    # Each must fail at once, without allocating for the declared count.
+    big = 2147483647
+    write("hostile_counts.off", f"OFF\n{big} {big} 0\n0 0 0\n")
+    write("hostile_face.off", f"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n{big} 0 1 2\n")
+    write("hostile_counts_binary.off", b"OFF BINARY\n" + struct.pack(">iii", big, big, 0) + b"\0" * 12, "wb")
+    write("hostile_face_binary.off", b"OFF BINARY\n" + struct.pack(">iii", 3, 1, 0) +
+          b"".join(struct.pack(">3f", *v) for v in TETRA_V[:3]) + struct.pack(">ii", big, 0), "wb")
+    ply_head = ("ply\nformat {fmt} 1.0\nelement vertex {nv}\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face {nf}\nproperty list {lt} int vertex_indices\nend_header\n")
+    write("hostile_counts_ascii.ply", ply_head.format(fmt="ascii", nv=big, nf=big, lt="uchar") + "0 0 0\n")
+    write("hostile_counts_binary.ply", ply_head.format(fmt="binary_little_endian", nv=big, nf=big, lt="uchar").encode() +
+          b"\0" * 12, "wb")
+    write("hostile_list.ply", ply_head.format(fmt="binary_big_endian", nv=3, nf=1, lt="uint").encode() +
+          b"\0" * 36 + struct.pack(">I", 0xFFFFFFF0), "wb")
+    write("hostile_triangles.stl", b"\0" * 80 + struct.pack("<I", 0xFFFFFFFF), "wb")
+
 
 if __name__ == "__main__":
     main()

@@ -1,22 +1,26 @@
 #!/usr/bin/env python3
-"""CI: runs every experiment at its default size into OUT and checks each
-wrote a long-format CSV with rows and a provenance JSON with no missing units.
-Experiments that need the benchmark or the pose sets are skipped (with a
-message) when RANDCUTS_DATA_DIR / RANDCUTS_PSB_DIR / RANDCUTS_POSES_DIR do not
-point at them; the stability tables are then rendered from the results.
+"""CI: one experiment at its default size, written into a fresh OUT/NAME
+folder (no result of an earlier run is reused), then checked: a long-format
+CSV with rows and a provenance JSON with no missing units. Exits 77 (ctest:
+SKIPPED) when the experiment needs the benchmark or the pose sets and
+RANDCUTS_DATA_DIR / RANDCUTS_PSB_DIR / RANDCUTS_POSES_DIR do not point at
+them. With --table, renders the stability table from every OUT/* folder.
 
-  run_default_experiments.py OUT
+  run_default_experiments.py NAME OUT
+  run_default_experiments.py --table OUT
 """
 import csv
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CLI = os.environ.get("RANDCUTS_CLI", os.path.join(ROOT, "build", "bin", "randcuts"))
-NEEDS_PSB = {"intra-class"}
+SKIPPED = 77
+COLUMNS = ["experiment", "mesh", "method", "setting", "x", "seed", "metric", "value"]
 
 
 def have_psb():
@@ -29,40 +33,68 @@ def have_poses():
     return os.path.isdir(os.path.join(d, "horse"))
 
 
-def main():
-    out = sys.argv[1]
-    failures = []
-    for name in ("convergence", "timing", "noise", "tessellation", "pose", "intra-class", "randomization"):
-        if name in NEEDS_PSB and not have_psb():
-            print(f"SKIP {name}: benchmark data not found (set RANDCUTS_DATA_DIR)")
-            continue
-        if name == "pose" and not (have_psb() or have_poses()):
-            print(f"SKIP {name}: pose sets and benchmark not found (set RANDCUTS_DATA_DIR)")
-            continue
-        t = time.time()
-        r = subprocess.run([CLI, "experiment", name, "--out", out], capture_output=True, text=True)
-        print(f"{name}: exit {r.returncode} in {time.time() - t:.0f} s")
-        if r.returncode != 0:
-            failures.append(name)
-            print(r.stderr[-2000:])
-            continue
-        with open(os.path.join(out, name + ".csv")) as f:
-            rows = list(csv.DictReader(f))
-        with open(os.path.join(out, name + ".json")) as f:
-            meta = json.load(f)
-        if not rows or meta.get("units_missing") != 0 or "git_revision" not in meta:
-            failures.append(name)
-            print(f"{name}: {len(rows)} rows, units_missing={meta.get('units_missing')}")
-        if set(rows[0].keys()) != {"experiment", "mesh", "method", "setting", "x", "seed", "metric", "value"}:
-            failures.append(name)
-    r = subprocess.run([sys.executable, os.path.join(ROOT, "reports", "tables", "stability.py"), out, "-o",
-                        os.path.join(out, "stability.md")], capture_output=True, text=True)
+def run_one(name, out_root):
+    if name == "intra-class" and not have_psb():
+        print(f"SKIPPED {name}: benchmark data not found (set RANDCUTS_DATA_DIR)")
+        return SKIPPED
+    if name == "pose" and not (have_psb() and have_poses()):
+        print(f"SKIPPED {name}: pose sets or benchmark not found (set RANDCUTS_DATA_DIR)")
+        return SKIPPED
+    out = os.path.join(out_root, name)
+    shutil.rmtree(out, ignore_errors=True)
+    t = time.time()
+    r = subprocess.run([CLI, "experiment", name, "--out", out], capture_output=True, text=True)
+    print(f"{name}: exit {r.returncode} in {time.time() - t:.0f} s")
     if r.returncode != 0:
-        failures.append("stability table")
-        print(r.stderr)
-    if failures:
-        sys.exit("failed: " + ", ".join(failures))
+        print(r.stderr[-4000:])
+        return 1
+    with open(os.path.join(out, name + ".csv")) as f:
+        reader = csv.DictReader(f)
+        header = reader.fieldnames
+        rows = list(reader)
+    with open(os.path.join(out, name + ".json")) as f:
+        meta = json.load(f)
+    problems = []
+    if header != COLUMNS:
+        problems.append(f"columns {header}")
+    if not rows:
+        problems.append("no rows")
+    if meta.get("units_missing") != 0:
+        problems.append(f"units_missing={meta.get('units_missing')}")
+    if "git_revision" not in meta:
+        problems.append("no provenance")
+    if not any(r["value"] not in ("", "nan") for r in rows):
+        problems.append("no finite value")
+    if problems:
+        print(f"{name}: " + "; ".join(problems))
+        return 1
+    print(f"{name}: {len(rows)} rows")
+    return 0
+
+
+def table(out_root):
+    # The table script reads one folder; gather every experiment's CSV/JSON into one.
+    merged = os.path.join(out_root, "all")
+    shutil.rmtree(merged, ignore_errors=True)
+    os.makedirs(merged)
+    found = 0
+    for name in sorted(os.listdir(out_root)):
+        d = os.path.join(out_root, name)
+        for ext in (".csv", ".json"):
+            f = os.path.join(d, name + ext)
+            if os.path.isfile(f):
+                shutil.copy(f, merged)
+                found += ext == ".csv"
+    if found == 0:
+        print("SKIPPED stability table: no experiment results")
+        return SKIPPED
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "reports", "tables", "stability.py"), merged, "-o",
+                        os.path.join(merged, "stability.md")], capture_output=True, text=True)
+    print(r.stdout[-2000:], r.stderr[-2000:])
+    return 0 if r.returncode == 0 and os.path.getsize(os.path.join(merged, "stability.md")) > 0 else 1
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1] == "--table":
+        sys.exit(table(sys.argv[2]))
+    sys.exit(run_one(sys.argv[1], sys.argv[2]))
