@@ -34,6 +34,7 @@ set(RANDCUTS_TESTS
   test_experiments
   test_plugins
   test_outside_results
+  test_references
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -81,3 +82,10 @@ add_test(NAME package.installed_plugin_out_of_tree
           --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR} --cmake ${CMAKE_COMMAND}
           --work ${PROJECT_BINARY_DIR}/package-test)
 set_tests_properties(package.installed_plugin_out_of_tree PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+
+# The independent Python implementation of the benchmark metrics against
+# `randcuts compare`, on benchmark models (SKIPPED without the data).
+add_test(NAME metrics.python_reference_agrees
+  COMMAND ${CMAKE_COMMAND} -E env RANDCUTS_CLI=$<TARGET_FILE:randcuts>
+          ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_metrics_reference.py)
+set_tests_properties(metrics.python_reference_agrees PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
