@@ -20,6 +20,7 @@ add_library(randcuts_harness SHARED
   cli/cmd_partition.cpp
   cli/cmd_run.cpp
   cli/cmd_segment.cpp
+  cli/cmd_submit.cpp
   cli/cmd_transform.cpp
   evaluation/benchmark_run.cpp
   evaluation/evaluation.cpp

@@ -214,8 +214,10 @@ def main(argv=None):
         if seg_rows:
             run.script("fig_segmentations.py", *seg_rows, "-o", os.path.join(out, "segmentations"),
                        *meta(os.path.join(ev, "eval.json")))
+        timings = os.path.join(ev, "timings.csv")
         run.script(os.path.join("tables", "eval_summary.py"), os.path.join(ev, "summary.csv"), "-o",
-                   os.path.join(out, "benchmark.md"), "--latex", os.path.join(out, "benchmark.tex"))
+                   os.path.join(out, "benchmark.md"), "--latex", os.path.join(out, "benchmark.tex"),
+                   *(["--timings", timings] if os.path.exists(timings) else []))
     if os.path.exists(os.path.join(exp, "timing.csv")):
         run.script(os.path.join("tables", "timing.py"), os.path.join(exp, "timing.csv"), "-o", os.path.join(out, "timing.md"),
                    "--latex", os.path.join(out, "timing.tex"), "--meta", os.path.join(exp, "timing.json"))

@@ -59,6 +59,11 @@ int& command_exit_code() {
   return code;
 }
 
+bool& check_arguments_only() {
+  static bool only = false;
+  return only;
+}
+
 const std::vector<std::string>& command_line() { return g_command_line; }
 
 int run_cli(int argc, char** argv, Registry& registry) {
@@ -81,6 +86,7 @@ int run_cli(int argc, char** argv, Registry& registry) {
     add_transform_command(app, registry);
     add_eval_command(app, registry);
     add_experiment_command(app, registry);
+    add_submit_command(app, registry);
     // Accepted (and documented) everywhere; already loaded above.
     std::vector<std::string> ignored;
     const std::string plugin_help =

@@ -5,6 +5,7 @@
 #include "algorithms/parallel.h"
 #include "algorithms/progress.h"
 
+#include <charconv>
 #include <iostream>
 
 namespace randcuts {
@@ -99,6 +100,24 @@ Json sampling_json(const PartitionOptions& o, const PartitionResult& r) {
           {"interrupted", r.interrupted},
           {"threads", r.threads},
           {"weighting", to_string(o.weighting)}};
+}
+
+ShardArg parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  auto to_int = [&](const std::string& s) {
+    int v = 0;
+    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc() || p != s.data() + s.size()) {
+      throw InvalidArgumentError("--shard must look like 2/8, not '" + text + "'");
+    }
+    return v;
+  };
+  if (slash == std::string::npos) throw InvalidArgumentError("--shard must look like 2/8, not '" + text + "'");
+  ShardArg shard{to_int(text.substr(0, slash)) - 1, to_int(text.substr(slash + 1))};
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
+    throw InvalidArgumentError("--shard must be i/n with 1 <= i <= n, not '" + text + "'");
+  }
+  return shard;
 }
 
 void print_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {

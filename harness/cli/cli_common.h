@@ -62,6 +62,12 @@ void add_segmentation_options(CLI::App& cmd, SegmentationArgs& args);
 // "auto" -> 0, else a positive integer.
 int parse_segment_count(const std::string& text);
 
+// "--shard i/n" (1-based on the command line) -> {i - 1, n}; InvalidArgumentError otherwise.
+struct ShardArg {
+  int index = 0, count = 1;
+};
+ShardArg parse_shard(const std::string& text);
+
 // Prints "<what>: <path>" lines for the files a command wrote.
 void print_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 

@@ -6,11 +6,14 @@
 #include "harness/cli/cli_state.h"
 #include "harness/evaluation/benchmark_run.h"
 
+#include <iostream>
+
 namespace randcuts {
 
 void add_eval_command(CLI::App& app, Registry& registry) {
   struct Args {
-    std::string psb, out, label, counts = "by-model", models, references = "human,none,every";
+    std::string psb, out, label, counts = "by-model", models, references = "human,none,every", shard = "1/1";
+    std::vector<std::string> merge;
     int limit = 0, jobs = 0;
     bool references_only = false;
     MethodArgs method;
@@ -34,6 +37,12 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   cmd->add_flag("--references-only", a->references_only, "compute only the reference rows");
   cmd->add_option("--jobs", a->jobs, "models evaluated in parallel (0 = all cores); results do not depend on it")
       ->capture_default_str();
+  cmd->add_option("--shard", a->shard,
+                  "evaluate only shard i of n (i/n) of the selected models, into its own --out (scheduler array jobs)")
+      ->capture_default_str();
+  cmd->add_option("--merge", a->merge,
+                  "combine the results of these shard folders into --out (same options as the shards); exits 1 "
+                  "naming the models that are missing");
   cmd->callback([a, &registry] {
     BenchmarkRunOptions o;
     o.psb = a->psb;
@@ -48,10 +57,25 @@ void add_eval_command(CLI::App& app, Registry& registry) {
     o.references = parse_reference_rows(a->references);
     o.references_only = a->references_only;
     o.jobs = a->jobs;
+    const ShardArg shard = parse_shard(a->shard);
+    o.shard_index = shard.index;
+    o.shard_count = shard.count;
+    o.merge = a->merge;
     o.command_line = command_line();
+    if (check_arguments_only()) {
+      load_psb(o.psb);  // the folder exists and is a benchmark
+      return;
+    }
     const BenchmarkRunResult r = run_benchmark(registry, o, &interrupt_flag());
     print_outputs(r.outputs);
     command_exit_code() = finish_status(r.interrupted);
+    if (!r.missing.empty()) {
+      std::cerr << "randcuts: eval --merge: " << r.missing.size() << " of " << r.models
+                << " models lack results of this configuration in the shard folders (model (rows)): ";
+      for (size_t i = 0; i < r.missing.size(); ++i) std::cerr << (i ? ", " : "") << r.missing[i];
+      std::cerr << "\n";
+      command_exit_code() = 1;
+    }
   });
 }
 

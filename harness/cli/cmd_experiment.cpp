@@ -7,7 +7,6 @@
 #include "harness/cli/cli_state.h"
 #include "harness/experiments/experiments.h"
 
-#include <charconv>
 #include <iostream>
 
 namespace randcuts {
@@ -48,16 +47,10 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
     o.threads = a->threads;
     o.meshes = a->meshes;
     o.methods = split_list(a->methods);
-    const auto slash = a->shard.find('/');
-    auto to_int = [&](const std::string& s) {
-      int v = 0;
-      const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (ec != std::errc() || p != s.data() + s.size()) throw InvalidArgumentError("--shard must look like 2/8");
-      return v;
-    };
-    if (slash == std::string::npos) throw InvalidArgumentError("--shard must look like 2/8");
-    o.shard_index = to_int(a->shard.substr(0, slash)) - 1;
-    o.shard_count = to_int(a->shard.substr(slash + 1));
+    const ShardArg shard = parse_shard(a->shard);
+    o.shard_index = shard.index;
+    o.shard_count = shard.count;
+    if (!a->merge.empty() && o.shard_count != 1) throw InvalidArgumentError("--merge and --shard exclude each other");
     o.psb_dir = a->psb.empty() ? psb_dir_from_environment() : a->psb;
     if (!o.psb_dir.empty()) o.psb_dir = load_psb(o.psb_dir).root;  // normalize to the MeshsegBenchmark-1.0 folder
     o.poses_dir = a->poses.empty() ? poses_dir_from_environment() : a->poses;
@@ -67,11 +60,13 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
     } else {
       list.push_back(&find_experiment(a->name));
     }
+    if (check_arguments_only()) return;
     bool complete = true;
+    std::vector<std::string> missing;
     std::vector<std::pair<std::string, std::string>> outputs;
     for (const Experiment* e : list) {
       if (!a->merge.empty()) {
-        merge_experiment(*e, o, a->merge);
+        for (const auto& label : merge_experiment(*e, o, a->merge)) missing.push_back(e->name + ": " + label);
       } else {
         complete = run_experiment(*e, o, &interrupt_flag()) && complete;
       }
@@ -82,6 +77,11 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
     print_outputs(outputs);
     if (interrupt_flag().load()) {
       command_exit_code() = finish_status(true);
+    } else if (!missing.empty()) {
+      std::cerr << "randcuts: experiment --merge: " << missing.size()
+                << " units have no result in the shard folders:\n";
+      for (const auto& m : missing) std::cerr << "  " << m << "\n";
+      command_exit_code() = 1;
     } else if (!complete && o.shard_count == 1) {
       std::cerr << "randcuts: some units did not finish\n";
       command_exit_code() = 1;

@@ -49,29 +49,91 @@ std::set<ReferenceRow> parse_reference_rows(const std::string& text) {
   return references;
 }
 
+std::vector<int> shard_models(const std::vector<int>& selection, int index, int count) {
+  if (count < 1 || index < 0 || index >= count) throw InvalidArgumentError("--shard must be i/n with 1 <= i <= n");
+  std::vector<int> out;
+  for (size_t i = static_cast<size_t>(index); i < selection.size(); i += static_cast<size_t>(count)) {
+    out.push_back(selection[i]);
+  }
+  return out;
+}
+
+namespace {
+
+bool is_reference_row(const std::string& row) { return row == "Human" || row == "None" || row == "Every"; }
+
+// Copies the results (and segmentations) the merged run needs from the shard
+// folders into `out`; returns "<id> (<rows>)" for every model some row is
+// missing for. A result counts only with the configuration the merge asks for.
+std::vector<std::string> merge_shard_results(const fs::path& out, const std::vector<std::string>& shards,
+                                             const std::vector<const PsbModel*>& models,
+                                             const std::vector<std::string>& rows, const std::string& label,
+                                             const std::string& config_hash) {
+  for (const auto& s : shards) {
+    if (!fs::is_directory(fs::path(s) / "results")) {
+      std::cerr << "eval: note: " << s << " has no results folder (a shard that never ran?)\n";
+    }
+  }
+  std::vector<std::string> missing;
+  int copied = 0;
+  for (const PsbModel* m : models) {
+    const std::string file = std::to_string(m->id) + ".json";
+    std::string absent;
+    for (const auto& row : rows) {
+      const std::string want = is_reference_row(row) ? "reference" : config_hash;
+      const fs::path dest = out / "results" / row / file;
+      if (json_file_has(dest.string(), "config", want)) continue;
+      bool found = false;
+      for (const auto& s : shards) {
+        const fs::path src = fs::path(s) / "results" / row / file;
+        if (!json_file_has(src.string(), "config", want)) continue;
+        if (row == label) {
+          const std::string seg = std::to_string(m->id) + ".seg";
+          const fs::path src_seg = fs::path(s) / "seg" / label / seg;
+          if (fs::exists(src_seg)) write_file_atomic((out / "seg" / label / seg).string(), read_file(src_seg.string()));
+        }
+        write_file_atomic(dest.string(), read_file(src.string()));  // the result file last: it marks the model done
+        found = true;
+        ++copied;
+        break;
+      }
+      if (!found) absent += (absent.empty() ? "" : ", ") + row;
+    }
+    if (!absent.empty()) missing.push_back(std::to_string(m->id) + " (" + absent + ")");
+  }
+  std::cerr << "eval: merged " << copied << " results from " << shards.size() << " shard folders into "
+            << out.string() << "\n";
+  return missing;
+}
+
+}  // namespace
+
 BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOptions& opt,
                                  const std::atomic<bool>* stop) {
   const auto t0 = Clock::now();
   const OptionValues& values = opt.method;
   registry.validate(values);
   const std::string label = opt.label.empty() ? values.method() : opt.label;
+  if (is_reference_row(label)) throw InvalidArgumentError("--label " + label + " is the name of a reference row");
+  if (!opt.merge.empty() && opt.shard_count != 1) throw InvalidArgumentError("--merge and --shard exclude each other");
   PartitionOptions sampling = opt.sampling;
   sampling.threads = 1;  // parallelism is across models
   SegmentPipelineOptions seg_options = opt.segmentation;
   seg_options.sampling = sampling;
   const PsbDataset ds = load_psb(opt.psb);
-  std::vector<const PsbModel*> models;
+  std::vector<int> selection;
   if (opt.models.empty()) {
-    for (const auto& m : ds.models) models.push_back(&m);
+    for (const auto& m : ds.models) selection.push_back(m.id);
   } else {
     for (int id : opt.models) {
-      const PsbModel* m = ds.find(id);
-      if (!m) throw InvalidArgumentError("--models: model " + std::to_string(id) + " is not in " + ds.root);
-      models.push_back(m);
+      if (!ds.find(id)) throw InvalidArgumentError("--models: model " + std::to_string(id) + " is not in " + ds.root);
+      selection.push_back(id);
     }
   }
-  if (opt.limit > 0 && static_cast<int>(models.size()) > opt.limit) models.resize(opt.limit);
-  for (const PsbModel* m : models) target_segments(ds, m->id, opt.counts);  // validate before starting
+  if (opt.limit > 0 && static_cast<int>(selection.size()) > opt.limit) selection.resize(opt.limit);
+  for (int id : selection) target_segments(ds, id, opt.counts);  // validate before starting
+  std::vector<const PsbModel*> models;
+  for (int id : shard_models(selection, opt.shard_index, opt.shard_count)) models.push_back(ds.find(id));
 
   // Everything that decides a method row; a cached row with another config is recomputed.
   const Json method_record = method_json(values);
@@ -103,64 +165,76 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
   double work_seconds = 0;
   bool interrupted = false;
   const int total = static_cast<int>(models.size());
-  const int jobs = std::min(resolve_threads(opt.jobs), std::max(total, 1));
   std::string reference_names;
   for (ReferenceRow r : opt.references) reference_names += (reference_names.empty() ? "" : ",") + to_string(r);
-  ProgressLog progress(total);
-  std::cerr << "eval: " << total << " models, rows: " << (opt.references_only ? "" : label + " ")
-            << (reference_names.empty() ? "no references" : reference_names) << ", " << jobs << " jobs -> "
-            << out.string() << "\n";
-  parallel_for_prefix(
-      total, jobs,
-      [&](int, int64_t index) {
-        const PsbModel& pm = *models[index];
-        const auto start = Clock::now();
-        std::vector<std::pair<std::string, bool>> todo;  // (row, is reference)
-        for (ReferenceRow r : opt.references) {
-          if (!cached(to_string(r), pm.id, "reference")) todo.emplace_back(to_string(r), true);
-        }
-        if (!opt.references_only && !cached(label, pm.id, config_hash)) todo.emplace_back(label, false);
-        std::string status = "cached";
-        if (!todo.empty()) {
-          const LoadedModel model = load_model(pm);
-          for (const auto& [row, is_reference] : todo) {
-            if (is_reference) {
-              const ReferenceRow rr = row == "Human" ? ReferenceRow::Human : row == "None" ? ReferenceRow::None
-                                                                                          : ReferenceRow::Every;
-              save(row, evaluate_reference(model, rr), "reference");
-              continue;
-            }
-            SegmentPipelineOptions o = seg_options;
-            o.num_segments = target_segments(ds, pm.id, opt.counts);
-            o.sampling.seed = derive_seed(sampling.seed, static_cast<uint64_t>(pm.id));
-            try {
-              const ModelResult r = evaluate_method(model, registry, values, label, o,
-                                                    (out / "seg" / label / (std::to_string(pm.id) + ".seg")).string(),
-                                                    stop);
-              save(row, r, config_hash);
-              char buf[96];
-              std::snprintf(buf, sizeof buf, "K %d->%d RI %.3f %.1f s", o.num_segments, r.segments,
-                            r.metrics.rand_index, r.seconds);
-              status = buf;
-            } catch (const InterruptedError&) {
-              std::lock_guard<std::mutex> lock(io);
-              interrupted = true;
-              return;
-            }
+  const std::string shard =
+      opt.shard_count > 1 ? " (shard " + std::to_string(opt.shard_index + 1) + "/" + std::to_string(opt.shard_count) +
+                                " of " + std::to_string(selection.size()) + ")"
+                          : "";
+  BenchmarkRunResult result;
+  if (!opt.merge.empty()) {
+    std::vector<std::string> wanted;
+    for (ReferenceRow r : opt.references) wanted.push_back(to_string(r));
+    if (!opt.references_only) wanted.push_back(label);
+    result.missing = merge_shard_results(out, opt.merge, models, wanted, label, config_hash);
+  } else {
+    const int jobs = std::min(resolve_threads(opt.jobs), std::max(total, 1));
+    ProgressLog progress(total);
+    std::cerr << "eval: " << total << " models" << shard << ", rows: " << (opt.references_only ? "" : label + " ")
+              << (reference_names.empty() ? "no references" : reference_names) << ", " << jobs << " jobs -> "
+              << out.string() << "\n";
+    parallel_for_prefix(
+        total, jobs,
+        [&](int, int64_t index) {
+          const PsbModel& pm = *models[index];
+          const auto start = Clock::now();
+          std::vector<std::pair<std::string, bool>> todo;  // (row, is reference)
+          for (ReferenceRow r : opt.references) {
+            if (!cached(to_string(r), pm.id, "reference")) todo.emplace_back(to_string(r), true);
           }
-          if (status == "cached") status = "references";
-        }
-        const double secs = seconds_since(start);
-        char what[160];
-        std::snprintf(what, sizeof what, "%3d %-9s %s", pm.id, pm.category.c_str(), status.c_str());
-        std::lock_guard<std::mutex> lock(io);
-        work_seconds += secs;
-        progress.finished(what);
-      },
-      stop);
-  interrupted = interrupted || (stop && stop->load());
+          if (!opt.references_only && !cached(label, pm.id, config_hash)) todo.emplace_back(label, false);
+          std::string status = "cached";
+          if (!todo.empty()) {
+            const LoadedModel model = load_model(pm);
+            for (const auto& [row, is_reference] : todo) {
+              if (is_reference) {
+                const ReferenceRow rr = row == "Human" ? ReferenceRow::Human : row == "None" ? ReferenceRow::None
+                                                                                            : ReferenceRow::Every;
+                save(row, evaluate_reference(model, rr), "reference");
+                continue;
+              }
+              SegmentPipelineOptions o = seg_options;
+              o.num_segments = target_segments(ds, pm.id, opt.counts);
+              o.sampling.seed = derive_seed(sampling.seed, static_cast<uint64_t>(pm.id));
+              try {
+                const ModelResult r = evaluate_method(model, registry, values, label, o,
+                                                      (out / "seg" / label / (std::to_string(pm.id) + ".seg")).string(),
+                                                      stop);
+                save(row, r, config_hash);
+                char buf[96];
+                std::snprintf(buf, sizeof buf, "K %d->%d RI %.3f %.1f s", o.num_segments, r.segments,
+                              r.metrics.rand_index, r.seconds);
+                status = buf;
+              } catch (const InterruptedError&) {
+                std::lock_guard<std::mutex> lock(io);
+                interrupted = true;
+                return;
+              }
+            }
+            if (status == "cached") status = "references";
+          }
+          const double secs = seconds_since(start);
+          char what[160];
+          std::snprintf(what, sizeof what, "%3d %-9s %s", pm.id, pm.category.c_str(), status.c_str());
+          std::lock_guard<std::mutex> lock(io);
+          work_seconds += secs;
+          progress.finished(what);
+        },
+        stop);
+    interrupted = interrupted || (stop && stop->load());
+  }
 
-  // Gather every finished row of the selected models: this method, then the
+  // Gather every finished row of the models of this run: this method, then the
   // other methods evaluated into the same folder, then the reference rows.
   std::vector<ModelResult> results;
   std::vector<std::string> rows;
@@ -169,7 +243,7 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
   if (fs::is_directory(out / "results")) {
     for (const auto& d : fs::directory_iterator(out / "results")) {
       const std::string name = d.path().filename().string();
-      if (name != label && name != "Human" && name != "None" && name != "Every") others.push_back(name);
+      if (name != label && !is_reference_row(name)) others.push_back(name);
     }
   }
   std::sort(others.begin(), others.end());
@@ -178,7 +252,7 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
     if (fs::is_directory(out / "results" / to_string(r))) rows.push_back(to_string(r));
   }
   for (const auto& row : rows) {
-    const bool reference = row == "Human" || row == "None" || row == "Every";
+    const bool reference = is_reference_row(row);
     for (const PsbModel* m : models) {
       const fs::path p = result_path(row, m->id);
       if (!fs::exists(p)) continue;
@@ -192,22 +266,29 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
   const std::vector<SummaryRow> summary = summarize(results);
   write_file_atomic((out / "per_mesh.csv").string(), per_model_csv(results));
   write_file_atomic((out / "summary.csv").string(), summary_csv(summary));
+  write_file_atomic((out / "timings.csv").string(), timings_csv(results));
   Json meta = provenance_json(opt.command_line, registry);
   meta["command"] = "eval";
-  meta["dataset"] = {{"root", ds.root}, {"models_selected", total}, {"counts", opt.counts}};
+  meta["dataset"] = {{"root", ds.root}, {"models_selected", selection.size()}, {"counts", opt.counts}};
+  meta["shard"] = std::to_string(opt.shard_index + 1) + "/" + std::to_string(opt.shard_count);
+  meta["models"] = total;
   meta["method"] = method_record;
   meta["label"] = label;
   meta["config"] = config;
   meta["config_hash"] = config_hash;
   meta["rows"] = rows;
   meta["interrupted"] = interrupted;
+  if (!opt.merge.empty()) {
+    meta["merged_from"] = opt.merge;
+    meta["missing"] = result.missing;
+  }
   meta["timings_seconds"] = {{"wall", seconds_since(t0)}, {"model_work", work_seconds}};
   write_json_file((out / "eval.json").string(), meta);
-  BenchmarkRunResult result;
   result.interrupted = interrupted;
   result.models = total;
   result.outputs = {{"per-mesh metrics", (out / "per_mesh.csv").string()},
                     {"summary", (out / "summary.csv").string()},
+                    {"timings", (out / "timings.csv").string()},
                     {"run metadata", (out / "eval.json").string()},
                     {"segmentations", (out / "seg" / label).string()}};
   if (render_table("eval_summary.py", (out / "summary.csv").string(), (out / "summary.md").string())) {

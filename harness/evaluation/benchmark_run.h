@@ -1,6 +1,12 @@
 // `eval` as a library call: one method (and the benchmark's reference rows)
 // over the models of a PSB folder, resumable through per-model result files
 // under <out>/results/<row>/<id>.json keyed by a hash of the configuration.
+// A run can be split into shards (each evaluates every n-th selected model
+// into its own folder) and the shard folders merged into one.
+//
+// Outputs: per_mesh.csv, summary.csv and summary.md hold only results that a
+// seed determines, so a merge of all shards is byte-identical to a
+// single-process run; wall-clock seconds go to timings.csv and eval.json.
 #pragma once
 
 #include "algorithms/pipeline.h"
@@ -28,17 +34,25 @@ struct BenchmarkRunOptions {
   std::set<ReferenceRow> references = {ReferenceRow::Human, ReferenceRow::None, ReferenceRow::Every};
   bool references_only = false;
   int jobs = 0;                    // models in parallel (0 = all cores); results do not depend on it
+  int shard_index = 0, shard_count = 1;  // evaluate only shard_index of shard_count (shard_models)
+  std::vector<std::string> merge;  // shard folders: copy their results into `out` instead of evaluating
   std::vector<std::string> command_line;  // for provenance
 };
 
 struct BenchmarkRunResult {
   bool interrupted = false;
-  int models = 0;
+  int models = 0;                  // models this run covers (its shard's, or all of a merge)
+  std::vector<std::string> missing;  // merge: "<id> (<rows>)" for each model some result is missing for
   std::vector<std::pair<std::string, std::string>> outputs;  // (what, path)
 };
 
 BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOptions& options,
                                  const std::atomic<bool>* stop);
+
+// The models of `selection` (ids in evaluation order) that shard `index` of
+// `count` evaluates: positions index, index + count, ... Every model is in
+// exactly one shard, and the assignment depends only on the selection.
+std::vector<int> shard_models(const std::vector<int>& selection, int index, int count);
 
 // "1,2,21-30" -> {1, 2, 21, ..., 30}; InvalidArgumentError on a bad item.
 std::vector<int> parse_model_list(const std::string& text);

@@ -197,7 +197,6 @@ std::vector<SummaryRow> summarize(const std::vector<ModelResult>& results) {
       MetricsMean metrics;
       for (const ModelResult* r : members) {
         metrics.add(r->metrics);
-        row.mean_seconds += r->seconds;
         row.mean_segments += r->segments;
         row.mean_target_segments += r->target_segments;
         row.mean_human_segments += r->human_mean_segments;
@@ -205,7 +204,7 @@ std::vector<SummaryRow> summarize(const std::vector<ModelResult>& results) {
       row.mean = metrics.mean();
       row.cd_models = metrics.cut_discrepancy_count();
       const double inv = row.models > 0 ? 1.0 / row.models : 0.0;
-      for (double* x : {&row.mean_seconds, &row.mean_segments, &row.mean_target_segments, &row.mean_human_segments}) {
+      for (double* x : {&row.mean_segments, &row.mean_target_segments, &row.mean_human_segments}) {
         *x *= inv;
       }
       rows.push_back(row);
@@ -226,22 +225,31 @@ const char* kMetricHeader = "cut_discrepancy,hamming,hamming_rm,hamming_rf,rand_
 
 std::string per_model_csv(const std::vector<ModelResult>& results) {
   std::string out = std::string("method,id,category,faces,target_segments,segments,human_segmentations,"
-                                "human_mean_segments,") + kMetricHeader + ",seconds\n";
+                                "human_mean_segments,") + kMetricHeader + "\n";
   for (const auto& r : results) {
     out += r.method + "," + std::to_string(r.id) + "," + r.category + "," + std::to_string(r.faces) + "," +
            std::to_string(r.target_segments) + "," + std::to_string(r.segments) + "," +
            std::to_string(r.human_segmentations) + "," + format_double(r.human_mean_segments) + "," +
-           metric_cells(r.metrics) + "," + format_double(r.seconds) + "\n";
+           metric_cells(r.metrics) + "\n";
+  }
+  return out;
+}
+
+std::string timings_csv(const std::vector<ModelResult>& results) {
+  std::string out = "method,id,category,seconds\n";
+  for (const auto& r : results) {
+    if (r.method == "Human" || r.method == "None" || r.method == "Every") continue;
+    out += r.method + "," + std::to_string(r.id) + "," + r.category + "," + format_double(r.seconds) + "\n";
   }
   return out;
 }
 
 std::string summary_csv(const std::vector<SummaryRow>& rows) {
   std::string out = std::string("method,category,models,cd_models,") + kMetricHeader +
-                    ",mean_seconds,mean_segments,mean_target_segments,mean_human_segments\n";
+                    ",mean_segments,mean_target_segments,mean_human_segments\n";
   for (const auto& r : rows) {
     out += r.method + "," + r.category + "," + std::to_string(r.models) + "," + std::to_string(r.cd_models) + "," +
-           metric_cells(r.mean) + "," + format_double(r.mean_seconds) + "," + format_double(r.mean_segments) + "," +
+           metric_cells(r.mean) + "," + format_double(r.mean_segments) + "," +
            format_double(r.mean_target_segments) + "," + format_double(r.mean_human_segments) + "\n";
   }
   return out;

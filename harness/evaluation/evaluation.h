@@ -68,12 +68,15 @@ struct SummaryRow {
   int models = 0;
   int cd_models = 0;
   SegmentationMetrics mean;
-  double mean_seconds = 0;
   double mean_segments = 0, mean_target_segments = 0, mean_human_segments = 0;
 };
 std::vector<SummaryRow> summarize(const std::vector<ModelResult>& results);
 
+// per_model_csv and summary_csv carry only what the seed determines (a rerun
+// or a merge of shards reproduces them byte for byte); timings_csv has the
+// segmentation seconds of each method row (`method,id,category,seconds`).
 std::string per_model_csv(const std::vector<ModelResult>& results);
 std::string summary_csv(const std::vector<SummaryRow>& rows);
+std::string timings_csv(const std::vector<ModelResult>& results);
 
 }  // namespace randcuts

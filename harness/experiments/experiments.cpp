@@ -166,21 +166,28 @@ bool run_experiment(const Experiment& e, const ExperimentOptions& o, const std::
   return missing == 0;
 }
 
-void merge_experiment(const Experiment& e, const ExperimentOptions& o, const std::vector<std::string>& shards) {
+std::vector<std::string> merge_experiment(const Experiment& e, const ExperimentOptions& o,
+                                          const std::vector<std::string>& shards) {
   const fs::path dest = fs::path(o.out) / "units" / e.name;
   fs::create_directories(dest);
   for (const auto& s : shards) {
     const fs::path src = fs::path(s) / "units" / e.name;
-    if (!fs::is_directory(src)) throw IoError(src.string() + ": no results of experiment " + e.name);
+    if (!fs::is_directory(src)) {  // a shard with no units, or one that never ran: the count below tells
+      std::cerr << e.name << ": note: " << s << " has no results of experiment " << e.name << "\n";
+      continue;
+    }
     for (const auto& f : fs::directory_iterator(src)) {
-      fs::copy_file(f.path(), dest / f.path().filename(), fs::copy_options::overwrite_existing);
+      if (f.path().extension() != ".json") continue;  // not a half-written temporary
+      write_file_atomic((dest / f.path().filename()).string(), read_file(f.path().string()));
     }
   }
   const ExperimentPlan plan = e.plan(o);
-  int missing = 0;
-  for (const auto& u : plan.units) missing += !unit_done(unit_path(o, e.name, u.key), u.key);
-  write_outputs(e, o, plan, missing);
-  if (missing > 0) std::cerr << e.name << ": " << missing << " units still missing after the merge\n";
+  std::vector<std::string> missing;
+  for (const auto& u : plan.units) {
+    if (!unit_done(unit_path(o, e.name, u.key), u.key)) missing.push_back(u.label);
+  }
+  write_outputs(e, o, plan, static_cast<int>(missing.size()));
+  return missing;
 }
 
 double weighted_correlation(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& w) {

@@ -78,8 +78,10 @@ const Experiment& find_experiment(const std::string& name);
 // of the plan have results (false when interrupted or other shards are missing).
 bool run_experiment(const Experiment& e, const ExperimentOptions& options, const std::atomic<bool>* stop);
 
-// Copies unit results from shard folders into `out` and rewrites the outputs.
-void merge_experiment(const Experiment& e, const ExperimentOptions& options, const std::vector<std::string>& shards);
+// Copies unit results from shard folders into `out` and rewrites the outputs;
+// returns the labels of the plan's units that still have no result.
+std::vector<std::string> merge_experiment(const Experiment& e, const ExperimentOptions& options,
+                                          const std::vector<std::string>& shards);
 
 // --- helpers shared by the experiments ---
 

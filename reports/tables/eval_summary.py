@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Markdown (and optionally LaTeX) tables from an eval summary.csv.
 
-  eval_summary.py summary.csv -o summary.md [--latex summary.tex]
+  eval_summary.py summary.csv -o summary.md [--latex summary.tex] [--timings timings.csv]
 
 Overall table: one row per method with all four benchmark metrics (lower is
-better), segment counts and time per mesh; then Rand Index per category.
+better) and segment counts, plus the mean seconds per mesh when --timings
+names eval's timings.csv (eval's own summary.md leaves them out so that it is
+reproducible byte for byte); then Rand Index per category.
 Standard library only.
 """
 import argparse
@@ -35,18 +37,29 @@ def main(argv=None):
     p.add_argument("-o", "--output", required=True)
     p.add_argument("--latex")
     p.add_argument("--meta", help="eval.json (default: beside summary.csv)")
+    p.add_argument("--timings", help="eval's timings.csv: adds the mean seconds per mesh of each method")
     args = p.parse_args(argv)
+    seconds = {}
+    if args.timings:
+        with open(args.timings) as f:
+            for r in csv.DictReader(f):
+                seconds.setdefault(r["method"], []).append(float(r["seconds"]))
     meta = args.meta or os.path.join(os.path.dirname(os.path.abspath(args.summary)), "eval.json")
     with open(args.summary) as f:
         rows = list(csv.DictReader(f))
     overall = {r["method"]: r for r in rows if r["category"] == "all"}
     methods = order_methods(list(overall))
-    header = ["Method", "Models"] + [name for _, name in METRICS] + ["Segments", "Human segs", "s / mesh"]
+    header = ["Method", "Models"] + [name for _, name in METRICS] + ["Segments", "Human segs"]
+    if args.timings:
+        header.append("s / mesh")
     body = []
     for m in methods:
         r = overall[m]
         body.append([m, r["models"]] + [fmt(r[key]) for key, _ in METRICS] +
-                    [fmt(r["mean_segments"], 1), fmt(r["mean_human_segments"], 1), fmt(r["mean_seconds"], 2)])
+                    [fmt(r["mean_segments"], 1), fmt(r["mean_human_segments"], 1)])
+        if args.timings:
+            s = seconds.get(m)
+            body[-1].append(fmt(sum(s) / len(s), 2) if s else "")
     categories = sorted({r["category"] for r in rows if r["category"] != "all"})
     per_cat = {(r["method"], r["category"]): r for r in rows}
     cat_header = ["Category"] + methods

@@ -90,11 +90,13 @@ class ReportScripts(unittest.TestCase):
             json.dump({"git_revision": "test", "options": {"seed": 1, "full": False},
                        "inputs": {"meshes": [{"path": "m.off"}]}}, f)
         summary_header = ["method", "category", "models", "cd_models", "cut_discrepancy", "hamming", "hamming_rm",
-                          "hamming_rf", "rand_index", "gce", "lce", "gce_area", "lce_area", "mean_seconds",
+                          "hamming_rf", "rand_index", "gce", "lce", "gce_area", "lce_area",
                           "mean_segments", "mean_target_segments", "mean_human_segments"]
         write_csv(os.path.join(d, "summary.csv"), summary_header,
-                  [(m, c, 2, 2, 0.2, 0.1, 0.1, 0.1, ri, 0.1, 0.05, 0.1, 0.05, 1.5, 6, 6, 7)
+                  [(m, c, 2, 2, 0.2, 0.1, 0.1, 0.1, ri, 0.1, 0.05, 0.1, 0.05, 6, 6, 7)
                    for m, ri in (("mincut", 0.1), ("Human", 0.09), ("None", 0.6)) for c in ("all", "Ant")])
+        write_csv(os.path.join(d, "timings.csv"), ["method", "id", "category", "seconds"],
+                  [("mincut", 1, "Ant", 1.25), ("mincut", 2, "Ant", 1.75)])
 
     @classmethod
     def tearDownClass(cls):
@@ -168,6 +170,12 @@ class ReportScripts(unittest.TestCase):
                         "--latex", tex)
         self.check_table(md, "| mincut")
         self.check_table(tex, r"\begin{tabular}")
+        with open(md) as f:
+            self.assertNotIn("s / mesh", f.read())  # eval's own table: no wall-clock column
+        self.run_script(os.path.join(REPORTS, "tables", "eval_summary.py"), os.path.join(self.d, "summary.csv"), "-o", md,
+                        "--timings", os.path.join(self.d, "timings.csv"))
+        self.check_table(md, "s / mesh")
+        self.check_table(md, "1.50")  # mean of the mincut rows
         self.run_script(os.path.join(REPORTS, "tables", "timing.py"), os.path.join(self.d, "timing.csv"), "-o", md, "--latex", tex)
         self.check_table(md, "1.00")
         self.check_table(tex, r"\hline")
