@@ -20,6 +20,7 @@ set(RANDCUTS_TESTS
   test_eval
   test_baselines
   test_experiments
+  test_shards
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -42,3 +43,9 @@ add_test(NAME experiments.default_size
           ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_default_experiments.py
           ${CMAKE_BINARY_DIR}/ci-experiments)
 set_tests_properties(experiments.default_size PROPERTIES TIMEOUT 1500)
+# `randcuts submit` on a single-node Slurm cluster the test starts itself (slurm-wlm, munge; ~1 min);
+# reports skipped (77) with the reason when the daemons cannot start, the eval part without the data.
+add_test(NAME slurm.submit
+  COMMAND ${CMAKE_COMMAND} -E env RANDCUTS_CLI=$<TARGET_FILE:randcuts>
+          ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_submit.py ${CMAKE_BINARY_DIR}/slurm-ci)
+set_tests_properties(slurm.submit PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)

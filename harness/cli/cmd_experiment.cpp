@@ -78,8 +78,7 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
     if (interrupt_flag().load()) {
       command_exit_code() = finish_status(true);
     } else if (!missing.empty()) {
-      std::cerr << "randcuts: experiment --merge: " << missing.size()
-                << " units have no result in the shard folders:\n";
+      std::cerr << "randcuts: experiment --merge: units missing from the shard folders (" << missing.size() << "):\n";
       for (const auto& m : missing) std::cerr << "  " << m << "\n";
       command_exit_code() = 1;
     } else if (!complete && o.shard_count == 1) {
