@@ -160,12 +160,12 @@ class Cluster:
         return None
 
     @staticmethod
-    def wait_for(condition, seconds):
+    def wait_for(condition, seconds, interval=0.2):
         end = time.time() + seconds
         while time.time() < end:
             if condition():
                 return True
-            time.sleep(0.2)
+            time.sleep(interval)
         return condition()
 
     def stop(self):
@@ -317,7 +317,8 @@ def resume_part(cluster, args, work, single):
         return
     units1 = os.path.join(out, "shards", "1", "units", "convergence")
     units2 = os.path.join(out, "shards", "2", "units", "convergence")
-    started = Cluster.wait_for(lambda: len(snapshot(units1)) >= 1, 120)
+    # Cancel while the task is inside its second unit: a unit takes far longer than this poll.
+    started = Cluster.wait_for(lambda: len(snapshot(units1)) >= 1, 120, interval=0.02)
     cluster.run([cluster.t["scancel"], f"{array}_1"])
     st = cluster.wait_jobs([array, merge], 120)
     check(started and st.get(f"{array}_1") == "CANCELLED" and st.get(f"{array}_2") == "COMPLETED" and
