@@ -35,6 +35,7 @@ set(RANDCUTS_TESTS
   test_plugins
   test_outside_results
   test_references
+  test_shards
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -89,3 +90,10 @@ add_test(NAME metrics.python_reference_agrees
   COMMAND ${CMAKE_COMMAND} -E env RANDCUTS_CLI=$<TARGET_FILE:randcuts>
           ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_metrics_reference.py)
 set_tests_properties(metrics.python_reference_agrees PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# `randcuts submit` on a single-node Slurm cluster the test starts itself (slurm-wlm, munge; ~1 min);
+# reports skipped (77) with the reason when the daemons cannot start, the eval part without the data.
+add_test(NAME slurm.submit
+  COMMAND ${CMAKE_COMMAND} -E env RANDCUTS_CLI=$<TARGET_FILE:randcuts>
+          ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_submit.py ${PROJECT_BINARY_DIR}/slurm-ci)
+set_tests_properties(slurm.submit PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
