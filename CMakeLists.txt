@@ -92,10 +92,30 @@ target_include_directories(randcuts_library PUBLIC
 
 add_subdirectory(harness)
 
+# The Python module `randcuts` (python/): on when pybind11 and the development
+# files of Debian's /usr/bin/python3 are found.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(_randcuts_python_default ON)
+else()
+  set(_randcuts_python_default OFF)
+endif()
+option(RANDCUTS_BUILD_PYTHON "Build the Python module randcuts (pybind11)" ${_randcuts_python_default})
+
 if(RANDCUTS_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(RANDCUTS_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(RANDCUTS_INSTALL)
