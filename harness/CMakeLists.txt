@@ -47,6 +47,7 @@ if(RANDCUTS_BUILD_BENCHMARKS)
   add_executable(randcuts_benchmarks
     benchmarks/bench_baselines.cpp
     benchmarks/bench_dual_graph.cpp
+    benchmarks/bench_python_overhead.cpp
     benchmarks/bench_segmenters.cpp
   )
   target_link_libraries(randcuts_benchmarks PRIVATE randcuts_harness benchmark::benchmark_main)

@@ -85,11 +85,18 @@ if(RANDCUTS_BUILD_TESTS)
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   set_tests_properties(python.pytest PROPERTIES TIMEOUT 600)
 
-  # The documented example (docs/python_example.py); the PSB part skips
-  # (exit 77) without the benchmark data.
+  # The documented example (docs/python_example.py), on the embedded mesh and
+  # on a benchmark model (skipped, exit 77, without the benchmark data).
   add_test(NAME python.example
     COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
-            ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/python_example.py --out ${PROJECT_BINARY_DIR}/python-example
+            ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/python_example.py
+            --mesh ${PROJECT_SOURCE_DIR}/datasets/meshes/elephant.off --samples 100
+            --out ${PROJECT_BINARY_DIR}/python-example/elephant
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.example PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  add_test(NAME python.example_psb
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+            ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/python_example.py
+            --samples 200 --out ${PROJECT_BINARY_DIR}/python-example/psb
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.example python.example_psb PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
