@@ -35,8 +35,9 @@ def test_sigint_stops_a_sampling_run_and_keeps_the_finished_samples():
             if line.startswith("progress") and int(line.split()[1]) >= 20:
                 p.send_signal(signal.SIGINT)
                 break
-        rest = p.stdout.read()
+        # Bounded even if the signal were ignored; after it the child writes one line only.
         assert p.wait(timeout=120) == 0
+        rest = p.stdout.read()
     finally:
         p.kill()
     last = [l for l in rest.splitlines() if not l.startswith("progress")]
