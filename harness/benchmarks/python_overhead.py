@@ -16,6 +16,10 @@ collects with --toggle-collect='randcuts::partition_function_of*':
         /usr/bin/python3 harness/benchmarks/python_overhead.py --calls $n; done
     valgrind --tool=callgrind --toggle-collect='randcuts::partition_function_of*' \
         --callgrind-out-file=cg.inner /usr/bin/python3 harness/benchmarks/python_overhead.py --calls 1
+
+and the Python segmenter against the C++ one: I(--calls 2) - I(--calls 1) with
+`--plugin build/python/tests/librandcuts_test_plugin.so --method py-ball` and
+`--method geodesic-ball`.
 """
 import argparse
 import os
@@ -48,6 +52,21 @@ def report(name, cpu, wall):
           f"  (n={len(cpu)})")
 
 
+def register_python_methods(mesh, plugin):
+    """py-plane (the fixed cost of the Python path per sample: GIL, generator,
+    label conversion, score) and, with the test plugin, py-ball (its C++
+    geodesic ball written in numpy, python/tests/conftest.py)."""
+    x = mesh.dual_graph().node_centroid[:, 0]
+    lo, hi = float(x.min()), float(x.max())
+    randcuts.register_segmenter(
+        "py-plane", lambda g, rng: (g.node_centroid[:, 0] > rng.uniform(lo, hi)).astype(np.int32))
+    if plugin:
+        randcuts.load_plugin(plugin)
+        sys.path.insert(0, os.path.join(HERE, "..", "..", "python", "tests"))
+        from conftest import python_geodesic_ball as ball
+        randcuts.register_segmenter("py-ball", ball, options={"min_fraction": 0.1, "max_fraction": 0.5})
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repetitions", type=int, default=20)
@@ -55,39 +74,25 @@ def main():
     ap.add_argument("--plugin", help="librandcuts_test_plugin.so: also time the Python-defined segmenter")
     ap.add_argument("--calls", type=int,
                     help="only make this many calls (threads=1) and exit: for instruction counts under callgrind")
+    ap.add_argument("--method", default="mincut", help="method of the --calls mode")
     a = ap.parse_args()
     mesh = randcuts.read_mesh(ELEPHANT)
+    register_python_methods(mesh, a.plugin)
     if a.calls is not None:
         for _ in range(a.calls):
-            randcuts.partition_function(mesh, samples=400, seed=1, threads=1)
+            randcuts.partition_function(mesh, a.method, samples=400, seed=1, threads=1)
         return
-    for t in a.threads:
-        cpu, wall = measure(lambda: randcuts.partition_function(mesh, samples=400, seed=1, threads=t),
-                            a.repetitions)
-        report(f"partition_function mincut 400, threads={t}", cpu, wall)
-    # The fixed cost of the Python path per sample (GIL, generator, label
-    # conversion, score): a segmenter that only cuts along a random plane.
-    x = mesh.dual_graph().node_centroid[:, 0]
-    lo, hi = float(x.min()), float(x.max())
-    randcuts.register_segmenter(
-        "py-plane", lambda g, rng: (g.node_centroid[:, 0] > rng.uniform(lo, hi)).astype(np.int32))
-    for t in a.threads:
-        cpu, wall = measure(lambda: randcuts.partition_function(mesh, "py-plane", samples=400, threads=t),
-                            a.repetitions)
-        report(f"py-plane 400 samples, threads={t}", cpu, wall)
+    methods = ["mincut", "py-plane"]
     if a.plugin:
-        randcuts.load_plugin(a.plugin)
-        sys.path.insert(0, os.path.join(HERE, "..", "..", "python", "tests"))
-        from conftest import python_geodesic_ball as ball
-        randcuts.register_segmenter("py-ball", ball, options={"min_fraction": 0.1, "max_fraction": 0.5})
         same = np.array_equal(randcuts.partition_function(mesh, "py-ball", samples=400).values,
                               randcuts.partition_function(mesh, "geodesic-ball", samples=400).values)
         print(f"Python geodesic ball == C++ geodesic ball: {same}")
-        for t in a.threads:
-            for method in ("geodesic-ball", "py-ball"):
-                cpu, wall = measure(lambda: randcuts.partition_function(mesh, method, samples=400, threads=t),
-                                    a.repetitions)
-                report(f"{method} 400 samples, threads={t}", cpu, wall)
+        methods += ["geodesic-ball", "py-ball"]
+    for t in a.threads:
+        for method in methods:
+            cpu, wall = measure(lambda: randcuts.partition_function(mesh, method, samples=400, seed=1, threads=t),
+                                a.repetitions)
+            report(f"{method} 400 samples, threads={t}", cpu, wall)
 
 
 if __name__ == "__main__":

@@ -151,9 +151,12 @@ std::vector<double> arc_values_from_edge_order(const GraphHandle& g, const py::h
   return out;
 }
 
-template <typename T>
 std::vector<std::array<unsigned char, 3>> colors_from(const py::handle& obj, size_t expected, const std::string& what) {
-  const auto a = py::array_t<unsigned char, py::array::c_style | py::array::forcecast>::ensure(obj);
+  const py::array any = py::array::ensure(obj);
+  if (!any || !is_integer_kind(any.dtype().kind())) {
+    throw InvalidArgumentError(what + " must be integers 0-255 (uint8), e.g. from labels_to_colors");
+  }
+  const auto a = py::array_t<unsigned char, py::array::c_style | py::array::forcecast>::ensure(any);
   if (!a || a.ndim() != 2 || a.shape(1) != 3 || static_cast<size_t>(a.shape(0)) != expected) {
     throw InvalidArgumentError(what + " must be a uint8 array of shape (" + std::to_string(expected) + ", 3)");
   }
@@ -363,8 +366,8 @@ indices out of range, NaN/inf coordinates or no faces.
       [](const std::string& path, const MeshHandle& h, const py::object& vertex_colors, const py::object& face_colors) {
         VertexColors vc;
         FaceColors fc;
-        if (!vertex_colors.is_none()) vc = colors_from<unsigned char>(vertex_colors, h.mesh->num_vertices(), "vertex_colors");
-        if (!face_colors.is_none()) fc = colors_from<unsigned char>(face_colors, h.mesh->num_faces(), "face_colors");
+        if (!vertex_colors.is_none()) vc = colors_from(vertex_colors, h.mesh->num_vertices(), "vertex_colors");
+        if (!face_colors.is_none()) fc = colors_from(face_colors, h.mesh->num_faces(), "face_colors");
         py::gil_scoped_release release;
         ensure_parent_directory(path);
         write_ply(path, *h.mesh, vertex_colors.is_none() ? nullptr : &vc, face_colors.is_none() ? nullptr : &fc);

@@ -143,6 +143,8 @@ def test_writers_round_trip(small_mesh, tmp_path):
         randcuts.read_seg(seg, small_mesh.num_faces + 1)
     with pytest.raises(randcuts.InvalidArgumentError):
         randcuts.write_ply(ply, small_mesh, face_colors=colors[:3])
+    with pytest.raises(randcuts.InvalidArgumentError, match="must be integers 0-255"):
+        randcuts.write_ply(ply, small_mesh, face_colors=colors / 255.0)
 
 
 def test_decimate(elephant):
