@@ -15,6 +15,7 @@ RANDCUTS_PACKAGES=(
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
   slurm-wlm munge
+  pybind11-dev python3-dev python3-pytest
 )
 
 log() { printf '[randcuts] %s\n' "$*" >&2; }
