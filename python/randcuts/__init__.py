@@ -220,17 +220,19 @@ def segment(mesh, k="auto", method="mincut", samples=400, seed=1, threads=0, wei
     return (labels, info) if return_info else labels
 
 
-def segment_edge_function(mesh, values, k, edges=None, alpha=10.0):
-    """K segments from an outside edge function (values in [0, 1], higher =
-    more likely a boundary): greedy area-normalized-cut clustering with cut
-    costs length * (1 - value), the driver of the `concavity` baseline
-    (baselines/concavity.h). `values` are in edge order (as partition_function
-    returns them) unless `edges` (E, 2) gives the vertex pair of each value.
-    Returns (m,) int32 per-face labels."""
+def segment_edge_function(mesh, values, k="auto", edges=None, max_segments=20, auto_growth=24.0, alpha=10.0):
+    """Segments of an outside edge function (values in [0, 1], higher = more
+    likely a boundary), as `randcuts segment --edge-function` does: greedy
+    area-normalized-cut clustering with cut costs length * (1 - value) at full
+    resolution (algorithms/edge_function_segmentation.h); k="auto" reads the
+    greedy hierarchy top-down with the cut-cost growth rule. `values` are in
+    edge order (as partition_function returns them) unless `edges` (E, 2)
+    gives the vertex pair of each value. Returns (m,) int32 per-face labels."""
     m = _mesh(mesh)
     if edges is not None:
         values = _align_to_edge_order(m, edges, values, alpha)
-    return _randcuts._segment_edge_function(m, values, _k_value(k), float(alpha))
+    return _randcuts._segment_edge_function(m, values, _k_value(k), int(max_segments), float(auto_growth),
+                                            float(alpha))
 
 
 def _align_to_edge_order(mesh, edges, values, alpha):

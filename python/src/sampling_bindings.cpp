@@ -4,6 +4,7 @@
 // with the GIL released and Ctrl-C honoured (run_control.cpp).
 #include "bindings.h"
 
+#include "algorithms/edge_function_segmentation.h"
 #include "algorithms/errors.h"
 #include "algorithms/pipeline.h"
 #include "baselines/concavity.h"
@@ -246,18 +247,23 @@ void bind_sampling(py::module_& m) {
         py::arg("auto_growth"), py::arg("alpha"), py::arg("progress"));
   m.def(
       "_segment_edge_function",
-      [](MeshHandle& mesh, const py::object& values, int k, double alpha) {
-        if (k < 1) throw InvalidArgumentError("k must be a positive integer");
+      [](MeshHandle& mesh, const py::object& values, int k, int max_segments, double auto_growth, double alpha) {
+        if (k < 0) throw InvalidArgumentError("k must be a positive integer or 'auto'");
         const auto g = mesh.graph(alpha);
         const std::vector<double> f = from_edge_order(*g, values, "values");
+        EdgeFunctionSegmentationOptions o;
+        o.num_segments = k;
+        o.max_segments = max_segments;
+        o.auto_rule.cost_growth = auto_growth;
         std::vector<int> labels;
         {
           py::gil_scoped_release release;
-          labels = labels_per_face(*g->graph, segment_from_edge_function(*g->graph, f, k));
+          labels = labels_per_face(*g->graph, segment_edge_function(*g->graph, f, o).labels);
         }
         return owned_array(std::move(labels));
       },
-      py::arg("mesh"), py::arg("values"), py::arg("k"), py::arg("alpha"));
+      py::arg("mesh"), py::arg("values"), py::arg("k"), py::arg("max_segments"), py::arg("auto_growth"),
+      py::arg("alpha"));
   m.def(
       "_face_field",
       [](MeshHandle& mesh, const std::string& method, const std::map<std::string, std::string>& overrides,

@@ -87,3 +87,13 @@ def test_face_field_equals_the_cli(small_mesh_path, tmp_path):
     assert np.array_equal(sdf, rows[:, 1])
     with pytest.raises(randcuts.InvalidArgumentError, match="has no per-face field"):
         randcuts.face_field(small_mesh_path, "mincut")
+
+
+def test_segment_edge_function_equals_the_command_line(small_mesh_path, tmp_path):
+    pf = tmp_path / "pf.csv"
+    run_cli("partition", small_mesh_path, "-n", 40, "-o", pf)
+    f = randcuts.partition_function(small_mesh_path, samples=40).values
+    for k in (4, "auto"):
+        seg = tmp_path / f"ef_{k}.seg"
+        run_cli("segment", small_mesh_path, "--edge-function", pf, "-k", k, "-o", seg)
+        assert np.array_equal(randcuts.segment_edge_function(small_mesh_path, f, k), randcuts.read_seg(str(seg)))
