@@ -152,3 +152,65 @@ TEST(EdgeFunction, SegmentAndCutsFromTheCommandLine) {
 
 }  // namespace
 }  // namespace randcuts
+
+namespace randcuts {
+namespace {
+
+class OutsideSegmentations : public test::PsbTest {};
+
+// eval --seg-dir: the rows of an outside program, scored like a method's,
+// with per-model problems listed and resumption keyed by the file's hash.
+TEST_F(OutsideSegmentations, AreScoredLikeAMethodWithProblemsListed) {
+  const std::string dir = test::temp_dir("outside-seg-dir");
+  const std::string segs = dir + "/segs", out = dir + "/eval";
+  std::filesystem::create_directories(segs);
+  // Model 125 and 342: segmentations by our own CLI (as another program would write them);
+  // 341: malformed; 343: missing.
+  for (int id : {125, 342}) {
+    const auto r = test::run_cli("segment '" + psb_ + "/data/off/" + std::to_string(id) + ".off' -k 4 -n 30 -o '" +
+                                 segs + "/" + std::to_string(id) + ".seg'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  write_file_atomic(segs + "/341.seg", "0\n1\nx\n");
+  const std::string cmd = "eval '" + psb_ + "' --models 125,341,342,343 --seg-dir '" + segs +
+                          "' --label theirs --counts 4 --jobs 1 --out '" + out + "'";
+  auto r = test::run_cli(cmd);
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // scored what it could, and says the rest failed
+  EXPECT_NE(r.err.find("2 of 4 models could not be scored"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("341: " + segs + "/341.seg:3:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("343: " + segs + "/343.seg: no such file"), std::string::npos) << r.err;
+  const std::string csv = read_file(out + "/per_mesh.csv");
+  EXPECT_NE(csv.find("\ntheirs,125,"), std::string::npos);
+  EXPECT_NE(csv.find("\ntheirs,342,"), std::string::npos);
+  EXPECT_EQ(csv.find("\ntheirs,341,"), std::string::npos);
+  EXPECT_NE(csv.find("\nHuman,343,"), std::string::npos) << "reference rows for every model";
+  // The scores are the benchmark metrics of those files, as `compare` gives them.
+  const Json meta = Json::parse(read_file(out + "/eval.json"));
+  EXPECT_EQ(meta["problems"].size(), 2u);
+  const Json res = Json::parse(read_file(out + "/results/theirs/125.json"));
+  std::string refs;
+  for (const auto& entry : std::filesystem::directory_iterator(psb_ + "/data/seg/Benchmark/125")) {
+    refs += " '" + entry.path().string() + "'";
+  }
+  const auto c = test::run_cli("compare '" + psb_ + "/data/off/125.off' '" + segs + "/125.seg'" + refs);
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_DOUBLE_EQ(res["metrics"]["rand_index"].get<double>(), Json::parse(c.out)["rand_index"].get<double>());
+  // Resumption: nothing is rescored ...
+  r = test::run_cli(cmd);
+  EXPECT_NE(r.err.find("125 Octopus   cached"), std::string::npos) << r.err;
+  // ... until a file changes; a fixed file is scored, and the run succeeds.
+  std::filesystem::copy_file(segs + "/342.seg", segs + "/343.seg");  // same face count (3,322)
+  write_file_atomic(segs + "/341.seg", read_file(segs + "/342.seg"));
+  const auto before = read_file(out + "/results/theirs/342.json");
+  r = test::run_cli(cmd);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(out + "/results/theirs/342.json"), before) << "unchanged files are not rescored";
+  EXPECT_NE(read_file(out + "/per_mesh.csv").find("\ntheirs,343,"), std::string::npos);
+  // Errors before any work: no label, a method together with --seg-dir, a missing folder.
+  EXPECT_EQ(test::run_cli("eval '" + psb_ + "' --seg-dir '" + segs + "' --out '" + out + "'").exit_code, 2);
+  EXPECT_EQ(test::run_cli("eval '" + psb_ + "' -m kmeans --seg-dir '" + segs + "' --label x --out '" + out + "'").exit_code, 2);
+  EXPECT_EQ(test::run_cli("eval '" + psb_ + "' --seg-dir '" + dir + "/nope' --label x --out '" + out + "'").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace randcuts

@@ -1,5 +1,6 @@
 // `randcuts eval`: a method over every model of a PSB folder, with the
 // benchmark's reference rows (harness/evaluation/benchmark_run.h).
+#include "algorithms/errors.h"
 #include "algorithms/parallel.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
@@ -12,7 +13,7 @@ namespace randcuts {
 
 void add_eval_command(CLI::App& app, Registry& registry) {
   struct Args {
-    std::string psb, out, label, counts = "by-model", models, references = "human,none,every", shard = "1/1";
+    std::string psb, out, label, counts = "by-model", models, references = "human,none,every", shard = "1/1", seg_dir;
     std::vector<std::string> merge;
     int limit = 0, jobs = 0;
     bool references_only = false;
@@ -43,8 +44,14 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   cmd->add_option("--merge", a->merge,
                   "combine the results of these shard folders into --out (same options as the shards); exits 1 "
                   "naming the models that are missing");
-  cmd->callback([a, &registry] {
+  cmd->add_option("--seg-dir", a->seg_dir,
+                  "score segmentations made by another program: DIR/<id>.seg per model (needs --label); missing or "
+                  "malformed files are listed and the others scored (exit 1 if any)");
+  auto* method_option = cmd->get_option("--method");
+  cmd->callback([a, &registry, method_option] {
+    if (!a->seg_dir.empty() && method_option->count() > 0) throw InvalidArgumentError("give either -m/--method or --seg-dir");
     BenchmarkRunOptions o;
+    o.seg_dir = a->seg_dir;
     o.psb = a->psb;
     o.out = a->out;
     o.method = a->method.resolve(registry);
@@ -75,6 +82,12 @@ void add_eval_command(CLI::App& app, Registry& registry) {
       for (size_t i = 0; i < r.missing.size(); ++i) std::cerr << (i ? ", " : "") << r.missing[i];
       std::cerr << "\n";
       command_exit_code() = 1;
+    }
+    if (!r.problems.empty()) {
+      std::cerr << "randcuts: eval --seg-dir: " << r.problems.size() << " of " << r.models
+                << " models could not be scored:\n";
+      for (const auto& p : r.problems) std::cerr << "  " << p << "\n";
+      if (command_exit_code() == 0) command_exit_code() = 1;
     }
   });
 }

@@ -112,7 +112,14 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
                                  const std::atomic<bool>* stop) {
   const auto t0 = Clock::now();
   const OptionValues& values = opt.method;
-  registry.validate(values);
+  const bool outside = !opt.seg_dir.empty();
+  if (outside) {
+    if (opt.label.empty()) throw InvalidArgumentError("--seg-dir needs --label NAME for the row");
+    if (!opt.merge.empty() || opt.shard_count != 1) throw InvalidArgumentError("--seg-dir does not take --shard or --merge");
+    if (!fs::is_directory(opt.seg_dir)) throw IoError(opt.seg_dir + ": not a folder of .seg files");
+  } else {
+    registry.validate(values);
+  }
   const std::string label = opt.label.empty() ? values.method() : opt.label;
   if (is_reference_row(label)) throw InvalidArgumentError("--label " + label + " is the name of a reference row");
   if (!opt.merge.empty() && opt.shard_count != 1) throw InvalidArgumentError("--merge and --shard exclude each other");
@@ -136,8 +143,9 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
   for (int id : shard_models(selection, opt.shard_index, opt.shard_count)) models.push_back(ds.find(id));
 
   // Everything that decides a method row; a cached row with another config is recomputed.
-  const Json method_record = method_json(values);
-  Json config = {{"method", method_record},
+  const Json method_record = outside ? Json{{"name", "outside segmentations"}, {"seg_dir", opt.seg_dir}}
+                                     : method_json(values);
+  Json config = outside ? Json{{"outside_segmentations", true}, {"revision", git_revision()}} : Json{{"method", method_record},
                  {"samples", sampling.samples},
                  {"seed", sampling.seed},
                  {"weighting", to_string(sampling.weighting)},
@@ -146,6 +154,14 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
                  {"max_faces", seg_options.max_faces},
                  {"auto_growth", seg_options.auto_rule.cost_growth},
                  {"revision", git_revision()}};
+  // Outside segmentations: each model's row is keyed by the hash of its file too.
+  auto outside_file = [&](int id) { return (fs::path(opt.seg_dir) / (std::to_string(id) + ".seg")).string(); };
+  auto outside_hash = [&](const std::string& base, int id) {
+    std::error_code ec;
+    if (!fs::is_regular_file(outside_file(id), ec)) return std::string("missing");
+    return sha256_hex(base + sha256_file(outside_file(id))).substr(0, 16);
+  };
+  std::mutex problems_mutex;
   const std::string config_hash = sha256_hex(config.dump()).substr(0, 16);
   const fs::path out(opt.out);
   fs::create_directories(out / "seg" / label);
@@ -192,7 +208,8 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
           for (ReferenceRow r : opt.references) {
             if (!cached(to_string(r), pm.id, "reference")) todo.emplace_back(to_string(r), true);
           }
-          if (!opt.references_only && !cached(label, pm.id, config_hash)) todo.emplace_back(label, false);
+          const std::string row_hash = outside ? outside_hash(config_hash, pm.id) : config_hash;
+          if (!opt.references_only && !cached(label, pm.id, row_hash)) todo.emplace_back(label, false);
           std::string status = "cached";
           if (!todo.empty()) {
             const LoadedModel model = load_model(pm);
@@ -201,6 +218,25 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
                 const ReferenceRow rr = row == "Human" ? ReferenceRow::Human : row == "None" ? ReferenceRow::None
                                                                                             : ReferenceRow::Every;
                 save(row, evaluate_reference(model, rr), "reference");
+                continue;
+              }
+              if (outside) {
+                try {
+                  if (row_hash == "missing") throw IoError(outside_file(pm.id) + ": no such file");
+                  const std::vector<int> labels = read_seg(outside_file(pm.id), model.mesh.num_faces());
+                  ModelResult r = evaluate_segmentation(model, labels, label);
+                  r.target_segments = opt.counts == "auto" ? 0 : target_segments(ds, pm.id, opt.counts);
+                  r.details = {{"seg_file", outside_file(pm.id)}, {"sha256", sha256_file(outside_file(pm.id))}};
+                  write_seg((out / "seg" / label / (std::to_string(pm.id) + ".seg")).string(), labels);
+                  save(row, r, row_hash);
+                  char buf[96];
+                  std::snprintf(buf, sizeof buf, "K %d RI %.3f", r.segments, r.metrics.rand_index);
+                  status = buf;
+                } catch (const Error& e) {
+                  std::lock_guard<std::mutex> lock(problems_mutex);
+                  result.problems.push_back(std::to_string(pm.id) + ": " + e.what());
+                  status = std::string("not scored: ") + e.what();
+                }
                 continue;
               }
               SegmentPipelineOptions o = seg_options;
@@ -258,7 +294,8 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
       if (!fs::exists(p)) continue;
       const Json j = Json::parse(read_file(p.string()));
       // This method's rows must match this run's configuration; other rows are reported as they were computed.
-      if (row == label && !opt.references_only && j.value("config", "") != config_hash) continue;
+      const std::string want = row == label && outside ? outside_hash(config_hash, m->id) : config_hash;
+      if (row == label && !opt.references_only && j.value("config", "") != want) continue;
       if (reference && j.value("config", "") != "reference") continue;
       results.push_back(model_result_from_json(j));
     }
@@ -281,6 +318,13 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
   if (!opt.merge.empty()) {
     meta["merged_from"] = opt.merge;
     meta["missing"] = result.missing;
+  }
+  if (outside) {
+    std::sort(result.problems.begin(), result.problems.end(), [](const std::string& a, const std::string& b) {
+      return std::stoi(a) < std::stoi(b);
+    });
+    meta["seg_dir"] = opt.seg_dir;
+    meta["problems"] = result.problems;
   }
   meta["timings_seconds"] = {{"wall", seconds_since(t0)}, {"model_work", work_seconds}};
   write_json_file((out / "eval.json").string(), meta);

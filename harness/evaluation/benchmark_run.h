@@ -36,6 +36,11 @@ struct BenchmarkRunOptions {
   int jobs = 0;                    // models in parallel (0 = all cores); results do not depend on it
   int shard_index = 0, shard_count = 1;  // evaluate only shard_index of shard_count (shard_models)
   std::vector<std::string> merge;  // shard folders: copy their results into `out` instead of evaluating
+  // Score segmentations made by another program instead of running `method`:
+  // <seg_dir>/<id>.seg per model (the benchmark's naming). A model whose file
+  // is missing or malformed is listed in `problems`, not fatal to the rest; a
+  // result is reused only while its file's SHA-256 is unchanged.
+  std::string seg_dir;
   std::vector<std::string> command_line;  // for provenance
 };
 
@@ -43,6 +48,7 @@ struct BenchmarkRunResult {
   bool interrupted = false;
   int models = 0;                  // models this run covers (its shard's, or all of a merge)
   std::vector<std::string> missing;  // merge: "<id> (<rows>)" for each model some result is missing for
+  std::vector<std::string> problems; // seg_dir: "<id>: <problem>" for each model that could not be scored
   std::vector<std::pair<std::string, std::string>> outputs;  // (what, path)
 };
 

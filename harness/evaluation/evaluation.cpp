@@ -151,6 +151,17 @@ ModelResult evaluate_method(const LoadedModel& m, const Registry& registry, cons
   return r;
 }
 
+ModelResult evaluate_segmentation(const LoadedModel& m, const std::vector<int>& face_labels, const std::string& label) {
+  if (static_cast<int>(face_labels.size()) != m.mesh.num_faces()) {
+    throw InvalidArgumentError("model " + std::to_string(m.model->id) + ": " + std::to_string(face_labels.size()) +
+                               " labels for " + std::to_string(m.mesh.num_faces()) + " faces");
+  }
+  ModelResult r = base_result(m, label);
+  r.segments = count_segments(face_labels);
+  r.metrics = average_against(MetricMesh(m.mesh), face_labels, m.humans);
+  return r;
+}
+
 int target_segments(const PsbDataset& ds, int id, const std::string& counts) {
   if (counts == "auto") return 0;
   const auto it = ds.segment_counts.find(counts);

@@ -57,6 +57,10 @@ ModelResult evaluate_method(const LoadedModel& model, const Registry& registry, 
                             const std::string& label, const SegmentPipelineOptions& options,
                             const std::string& seg_path, const std::atomic<bool>* stop);
 
+// Score a segmentation made elsewhere (per input face) against the model's humans.
+ModelResult evaluate_segmentation(const LoadedModel& model, const std::vector<int>& face_labels,
+                                  const std::string& label);
+
 // The target K of a model for a --counts choice: "by-model", "by-category",
 // "by-dataset" (from the benchmark's nSeg files), "auto" (0) or a number.
 int target_segments(const PsbDataset& ds, int id, const std::string& counts);
