@@ -19,6 +19,7 @@ add_library(randcuts_algorithms OBJECT
   progress.cpp
   provenance.cpp
   registry.cpp
+  registry_builtins.cpp
   resources.cpp
   segmentation.cpp
   segmenter.cpp

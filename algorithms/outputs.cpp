@@ -32,7 +32,11 @@ void write_partition_csv(const std::string& path, const DualGraph& graph, const 
 }
 
 std::vector<double> read_partition_csv(const std::string& path, const DualGraph& graph, MissingEdges missing) {
-  const std::string text = read_file(path);
+  return parse_partition_csv(read_file(path), path, graph, missing);
+}
+
+std::vector<double> parse_partition_csv(std::string_view text, const std::string& path, const DualGraph& graph,
+                                        MissingEdges missing) {
   std::unordered_map<uint64_t, int> arc_of;
   arc_of.reserve(graph.num_arcs() * 2);
   for (int a = 0; a < graph.num_arcs(); ++a) {

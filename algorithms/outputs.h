@@ -7,6 +7,7 @@
 #include "algorithms/provenance.h"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace randcuts {
@@ -24,6 +25,9 @@ void write_partition_csv(const std::string& path, const DualGraph& graph, const 
 enum class MissingEdges { Zero, Error };
 std::vector<double> read_partition_csv(const std::string& path, const DualGraph& graph,
                                        MissingEdges missing = MissingEdges::Zero);
+// The same on file content; `path` names it in messages.
+std::vector<double> parse_partition_csv(std::string_view text, const std::string& path, const DualGraph& graph,
+                                        MissingEdges missing = MissingEdges::Zero);
 
 // Convergence CSV: "iteration,max_change,rms_change".
 void write_convergence_csv(const std::string& path, const std::vector<ConvergencePoint>& curve);

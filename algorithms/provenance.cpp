@@ -14,6 +14,7 @@
 #include <fstream>
 #include <thread>
 
+#include <gnu/libc-version.h>
 #include <unistd.h>
 
 namespace randcuts {
@@ -120,7 +121,10 @@ Json provenance_json(const std::vector<std::string>& command_line) {
   j["started_utc"] = utc_timestamp();
   char host[256] = {0};
   gethostname(host, sizeof host - 1);
-  j["host"] = {{"name", host}, {"hardware_threads", std::thread::hardware_concurrency()}};
+  // The C library's exp/log/cos decide the last bits of sampled results (README, Randomness).
+  j["host"] = {{"name", host},
+               {"hardware_threads", std::thread::hardware_concurrency()},
+               {"maths_library", std::string("glibc ") + gnu_get_libc_version()}};
   return j;
 }
 
@@ -168,12 +172,20 @@ void write_file_atomic(const std::string& path, const std::string& content) {
 void write_json_file(const std::string& path, const Json& json) { write_file_atomic(path, json.dump(2) + "\n"); }
 
 bool json_file_has(const std::string& path, const std::string& field, const std::string& value) {
-  if (!std::filesystem::exists(path)) return false;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
   try {
-    return Json::parse(read_file(path)).value(field, "") == value;
-  } catch (const std::exception&) {
+    return json_text_has(read_file(path), field, value);
+  } catch (const Error&) {
     return false;
   }
+}
+
+bool json_text_has(std::string_view text, const std::string& field, const std::string& value) {
+  const Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object()) return false;
+  const auto it = j.find(field);
+  return it != j.end() && it->is_string() && it->get_ref<const std::string&>() == value;
 }
 
 }  // namespace randcuts

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace randcuts {
@@ -38,6 +39,8 @@ void write_json_file(const std::string& path, const Json& json);
 // (how resumable commands recognise a finished result); false when the file
 // is missing, unreadable or different.
 bool json_file_has(const std::string& path, const std::string& field, const std::string& value);
+// The same on file content (false for anything that is not such an object).
+bool json_text_has(std::string_view text, const std::string& field, const std::string& value);
 
 // Creates the parent directory of `path` if needed.
 void ensure_parent_directory(const std::string& path);

@@ -96,8 +96,9 @@ PsbDataset load_psb(const std::string& root_arg) {
   return ds;
 }
 
-std::vector<int> read_seg(const std::string& path, int num_faces) {
-  const std::string text = read_file(path);
+std::vector<int> read_seg(const std::string& path, int num_faces) { return parse_seg(read_file(path), path, num_faces); }
+
+std::vector<int> parse_seg(std::string_view text, const std::string& path, int num_faces) {
   std::vector<int> labels;
   if (num_faces > 0) labels.reserve(num_faces);
   size_t i = 0;

@@ -6,6 +6,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace randcuts {
@@ -38,6 +39,8 @@ PsbDataset load_psb(const std::string& root);
 // Reads a .seg file: one integer label per line, exactly `num_faces` lines
 // (num_faces < 0: any count). Throws FormatError naming file and line.
 std::vector<int> read_seg(const std::string& path, int num_faces = -1);
+// The same on file content; `path` names it in messages.
+std::vector<int> parse_seg(std::string_view text, const std::string& path, int num_faces = -1);
 void write_seg(const std::string& path, const std::vector<int>& labels);
 
 // Where tests and tools find the data: $RANDCUTS_PSB_DIR, else

@@ -24,6 +24,7 @@ add_library(randcuts_harness SHARED
   cli/cmd_transform.cpp
   evaluation/benchmark_run.cpp
   evaluation/evaluation.cpp
+  evaluation/model_result.cpp
   evaluation/reports_bridge.cpp
   experiments/common.cpp
   experiments/convergence.cpp
@@ -32,6 +33,7 @@ add_library(randcuts_harness SHARED
   experiments/noise.cpp
   experiments/pose.cpp
   experiments/randomization.cpp
+  experiments/settings.cpp
   experiments/tessellation.cpp
   experiments/timing.cpp
 )

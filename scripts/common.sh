@@ -14,6 +14,7 @@ RANDCUTS_PACKAGES=(
   libspectra-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
+  clang-14 libclang-rt-14-dev
   slurm-wlm munge
   pybind11-dev python3-dev python3-pytest
 )

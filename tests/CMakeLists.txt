@@ -36,6 +36,7 @@ set(RANDCUTS_TESTS
   test_outside_results
   test_references
   test_shards
+  test_fuzz_regressions
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -97,3 +98,13 @@ add_test(NAME slurm.submit
   COMMAND ${CMAKE_COMMAND} -E env RANDCUTS_CLI=$<TARGET_FILE:randcuts>
           ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_submit.py ${PROJECT_BINARY_DIR}/slurm-ci)
 set_tests_properties(slurm.submit PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# libFuzzer targets (tests/fuzz): a clang build of the readers with ASan +
+# UBSan, each target fuzzed for RANDCUTS_FUZZ_SECONDS (CI: 45) after
+# replaying its regression corpus. SKIPPED when clang-14/libFuzzer is missing.
+set(RANDCUTS_FUZZ_SECONDS 45 CACHE STRING "seconds per fuzz target in the fuzz.all test")
+add_test(NAME fuzz.all
+  COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/build_and_run.py
+          --source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz --build ${PROJECT_BINARY_DIR}/fuzz --cmake ${CMAKE_COMMAND}
+          --seconds ${RANDCUTS_FUZZ_SECONDS})
+set_tests_properties(fuzz.all PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77 RUN_SERIAL ON)

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <optional>
 
 namespace fs = std::filesystem;
 
@@ -62,6 +63,25 @@ namespace {
 
 bool is_reference_row(const std::string& row) { return row == "Human" || row == "None" || row == "Every"; }
 
+// A result file counts when it parses completely and (unless `config` is
+// empty) was made with that configuration; a damaged or foreign file is
+// recomputed, never half-read.
+std::optional<ModelResult> read_usable_result(const fs::path& path, const std::string& config) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  try {
+    const std::string text = read_file(path.string());
+    if (!config.empty() && !json_text_has(text, "config", config)) return std::nullopt;
+    return parse_model_result(text, path.string());
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+}
+
+bool usable_result(const fs::path& path, const std::string& config) {
+  return read_usable_result(path, config).has_value();
+}
+
 // Copies the results (and segmentations) the merged run needs from the shard
 // folders into `out`; returns "<id> (<rows>)" for every model some row is
 // missing for. A result counts only with the configuration the merge asks for.
@@ -82,11 +102,11 @@ std::vector<std::string> merge_shard_results(const fs::path& out, const std::vec
     for (const auto& row : rows) {
       const std::string want = is_reference_row(row) ? "reference" : config_hash;
       const fs::path dest = out / "results" / row / file;
-      if (json_file_has(dest.string(), "config", want)) continue;
+      if (usable_result(dest, want)) continue;
       bool found = false;
       for (const auto& s : shards) {
         const fs::path src = fs::path(s) / "results" / row / file;
-        if (!json_file_has(src.string(), "config", want)) continue;
+        if (!usable_result(src, want)) continue;
         if (row == label) {
           const std::string seg = std::to_string(m->id) + ".seg";
           const fs::path src_seg = fs::path(s) / "seg" / label / seg;
@@ -169,7 +189,7 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
     return out / "results" / row / (std::to_string(id) + ".json");
   };
   auto cached = [&](const std::string& row, int id, const std::string& want) {
-    return json_file_has(result_path(row, id).string(), "config", want);
+    return usable_result(result_path(row, id), want);
   };
   auto save = [&](const std::string& row, const ModelResult& r, const std::string& cfg) {
     Json j = model_result_json(r);
@@ -291,13 +311,12 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
     const bool reference = is_reference_row(row);
     for (const PsbModel* m : models) {
       const fs::path p = result_path(row, m->id);
-      if (!fs::exists(p)) continue;
-      const Json j = Json::parse(read_file(p.string()));
       // This method's rows must match this run's configuration; other rows are reported as they were computed.
-      const std::string want = row == label && outside ? outside_hash(config_hash, m->id) : config_hash;
-      if (row == label && !opt.references_only && j.value("config", "") != want) continue;
-      if (reference && j.value("config", "") != "reference") continue;
-      results.push_back(model_result_from_json(j));
+      std::string want;
+      if (reference) want = "reference";
+      else if (row == label && !opt.references_only) want = outside ? outside_hash(config_hash, m->id) : config_hash;
+      std::optional<ModelResult> r = read_usable_result(p, want);
+      if (r) results.push_back(std::move(*r));
     }
   }
   const std::vector<SummaryRow> summary = summarize(results);

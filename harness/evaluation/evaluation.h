@@ -4,6 +4,7 @@
 
 #include "datasets/psb.h"
 #include "algorithms/metrics.h"
+#include "harness/evaluation/model_result.h"
 #include "algorithms/provenance.h"
 #include "algorithms/pipeline.h"
 
@@ -17,27 +18,6 @@ namespace randcuts {
 // Reference rows of the benchmark, computed by the same metric code.
 enum class ReferenceRow { Human, None, Every };
 std::string to_string(ReferenceRow row);
-
-struct ModelResult {
-  int id = 0;
-  std::string category;
-  std::string method;        // row label ("mincut", "Human", ...)
-  int faces = 0;
-  int target_segments = 0;   // K asked for (0 = automatic)
-  int segments = 0;          // K produced
-  int human_segmentations = 0;
-  double human_mean_segments = 0;  // mean segment count of the human segmentations
-  SegmentationMetrics metrics;
-  double seconds = 0;        // segmentation time (0 for reference rows)
-  Json details;              // pipeline metadata (decimation, splits, ...)
-};
-
-// The four metrics as JSON (Cut Discrepancy null when undefined) and back.
-Json metrics_to_json(const SegmentationMetrics& m);
-SegmentationMetrics metrics_from_json(const Json& j);
-
-Json model_result_json(const ModelResult& r);
-ModelResult model_result_from_json(const Json& j);
 
 // Loads a model's mesh and its human segmentations (validated against the mesh).
 struct LoadedModel {

@@ -1,0 +1,64 @@
+// Every fuzzing finding (tests/fuzz/regressions/), replayed through the
+// release build's readers with its expected outcome (expected.tsv).
+#include "algorithms/dual_graph.h"
+#include "algorithms/errors.h"
+#include "algorithms/mesh_io.h"
+#include "algorithms/provenance.h"
+#include "datasets/psb.h"
+#include "harness/evaluation/model_result.h"
+#include "tests/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace randcuts {
+namespace {
+
+// "ok", or the message after the file's path.
+std::string outcome(const std::string& target, const std::string& path) {
+  const std::string content = read_file(path);
+  try {
+    if (target.rfind("fuzz_mesh_", 0) == 0) {
+      const std::string ext = target.substr(10);
+      const MeshFormat format = ext == "off" ? MeshFormat::Off : ext == "obj" ? MeshFormat::Obj
+                                : ext == "ply" ? MeshFormat::Ply : MeshFormat::Stl;
+      const DualGraph g = build_dual_graph(read_mesh_from_buffer(content, format, path));
+      for (int a = 0; a < g.num_arcs(); ++a) {
+        if (!std::isfinite(g.cut_cost[a]) || !std::isfinite(g.traversal_cost[a]) || g.cut_cost[a] < 0 ||
+            g.traversal_cost[a] < 0) {
+          return "non-finite or negative cost on arc " + std::to_string(a);
+        }
+      }
+    } else if (target == "fuzz_seg") {
+      parse_seg(content, path);
+    } else if (target == "fuzz_result_json") {
+      parse_model_result(content, path);
+    } else {
+      return "no replay for target " + target;
+    }
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    return m.rfind(path, 0) == 0 ? m.substr(path.size()) : m;
+  }
+  return "ok";
+}
+
+TEST(FuzzRegressions, EveryFindingHasItsExpectedOutcome) {
+  const std::string dir = test::source_path("tests/fuzz/regressions");
+  std::istringstream in(read_file(dir + "/expected.tsv"));
+  int cases = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto t1 = line.find('\t'), t2 = line.find('\t', t1 + 1);
+    ASSERT_NE(t2, std::string::npos) << line;
+    const std::string target = line.substr(0, t1), file = line.substr(t1 + 1, t2 - t1 - 1), expected = line.substr(t2 + 1);
+    EXPECT_EQ(outcome(target, dir + "/" + target + "/" + file), expected) << target << "/" << file;
+    ++cases;
+  }
+  EXPECT_GE(cases, 2);
+}
+
+}  // namespace
+}  // namespace randcuts
