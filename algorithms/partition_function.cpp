@@ -7,9 +7,56 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <unordered_map>
 
 namespace randcuts {
+
+namespace {
+
+// Turns "sample i finished" (any order, any thread) into progress calls for
+// the finished prefix, in order and one at a time. Sampling runs in batches
+// (one parallel_for_prefix each), so only the current batch needs flags.
+class InOrderProgress {
+ public:
+  InOrderProgress(const SamplingProgressCallback& callback, int total,
+                  std::chrono::steady_clock::time_point start)
+      : callback_(callback), total_(total), start_(start) {}
+
+  void begin_batch(int64_t first, int64_t count) {
+    if (!callback_) return;
+    first_ = first;
+    finished_.assign(static_cast<size_t>(count), 0);
+  }
+
+  void finished(int64_t index) {
+    if (!callback_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    finished_[static_cast<size_t>(index - first_)] = 1;
+    const int64_t before = prefix_;
+    while (prefix_ < first_ + static_cast<int64_t>(finished_.size()) &&
+           finished_[static_cast<size_t>(prefix_ - first_)]) {
+      ++prefix_;
+    }
+    if (prefix_ == before) return;
+    SamplingProgress p;
+    p.done = static_cast<int>(prefix_);
+    p.total = total_;
+    p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    callback_(p);
+  }
+
+ private:
+  const SamplingProgressCallback& callback_;
+  int total_;
+  int64_t first_ = 0;
+  int64_t prefix_ = 0;
+  std::vector<char> finished_;
+  std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;
+};
+
+}  // namespace
 
 SampleWeighting parse_sample_weighting(const std::string& name) {
   if (name == "uniform") return SampleWeighting::Uniform;
@@ -84,11 +131,13 @@ PartitionResult compute_partition_function(const DualGraph& graph, const Segment
   // same as in one big batch.
   std::vector<CutSample> samples;
   const auto start = std::chrono::steady_clock::now();
+  InOrderProgress progress(options.progress, options.samples, start);
   const int64_t batch = std::max<int64_t>(256, 64LL * result.threads);
   int64_t done = 0;
   while (done < options.samples) {
     const int64_t count = std::min<int64_t>(batch, options.samples - done);
     samples.resize(static_cast<size_t>(done + count));
+    progress.begin_batch(done, count);
     const int64_t finished = parallel_for_prefix(
         count, result.threads,
         [&](int worker, int64_t j) {
@@ -99,6 +148,7 @@ PartitionResult compute_partition_function(const DualGraph& graph, const Segment
           s.cut_arcs = cut_arcs(graph, seg.labels);
           s.score = seg.score;
           s.num_segments = seg.num_segments;
+          progress.finished(i);
         },
         stop);
     done += finished;

@@ -20,12 +20,26 @@ enum class SampleWeighting {
 SampleWeighting parse_sample_weighting(const std::string& name);
 std::string to_string(SampleWeighting weighting);
 
+// How far a sampling run has come: samples [0, done) are finished.
+struct SamplingProgress {
+  int done = 0;
+  int total = 0;
+  double seconds = 0.0;  // since sampling started
+};
+// Called once per finished prefix, in sample order (done strictly increasing,
+// the last call has done == samples completed), serialized: never two calls at
+// once. It runs on a worker thread, so it should be quick; it observes only
+// and cannot change results. An exception it throws ends the run and is
+// rethrown by the sampling call.
+using SamplingProgressCallback = std::function<void(const SamplingProgress&)>;
+
 struct PartitionOptions {
   int samples = 400;            // paper: 400 min-cut iterations
   uint64_t seed = 1;
   int threads = 0;              // 0 = all cores; results do not depend on it
   SampleWeighting weighting = SampleWeighting::Uniform;
   bool track_convergence = false;
+  SamplingProgressCallback progress;  // optional; see SamplingProgress
 };
 
 // One sampled segmentation, reduced to what the partition function needs.

@@ -63,6 +63,7 @@ SegmentPipelineResult segment_mesh(const TriangleMesh& mesh, const DualGraph& gr
     h.max_segments = options.max_segments;
     h.sampling = options.sampling;
     h.auto_rule = options.auto_rule;
+    h.progress = options.progress;
     r.hierarchy = segment_by_partition_function(
         work_graph, registry.segmenter_factory(method), h, stop);
     r.interrupted = r.hierarchy.interrupted;

@@ -33,6 +33,7 @@ struct SegmentPipelineOptions {
   PartitionOptions sampling;   // per partition function
   AutoStopRule auto_rule;
   DualGraphOptions graph;      // dual graph of the working mesh
+  SegmentationProgressCallback progress;  // optional, for segmenter-driven methods
 };
 
 struct SegmentPipelineResult {

@@ -108,6 +108,20 @@ HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& gr
   double total_cost = 0;
   for (double c : cost) total_cost += c;
 
+  // Progress: every proposal splits in two until the target is reached.
+  SegmentationProgress progress;
+  progress.target_segments = target;
+  progress.expected_partition_functions = num_labels + 2 * std::max(0, target - num_labels - 1);
+  progress.samples_expected = static_cast<long long>(progress.expected_partition_functions) * options.sampling.samples;
+  progress.segments = num_labels;
+  auto report = [&](long long samples_in_current) {
+    if (!options.progress) return;
+    SegmentationProgress p = progress;
+    p.samples_done += samples_in_current;
+    p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    options.progress(p);
+  };
+
   std::vector<std::unique_ptr<Proposal>> storage;
   std::priority_queue<Proposal*, std::vector<Proposal*>, ProposalOrder> queue;
   std::vector<int> mark(n, -1);
@@ -120,8 +134,11 @@ HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& gr
     PartitionOptions sampling = options.sampling;
     sampling.seed = derive_seed(options.sampling.seed, static_cast<uint64_t>(next_id));
     const int id = next_id++;
+    if (options.progress) sampling.progress = [&](const SamplingProgress& s) { report(s.done); };
     const PartitionResult pf = compute_partition_function(sub.graph, factory, sampling, stop);
     ++result.partition_functions;
+    ++progress.partition_functions;
+    progress.samples_done += pf.samples_completed;
     if (pf.interrupted) {
       result.interrupted = true;
       return;
@@ -189,6 +206,8 @@ HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& gr
     }
     rec.cost_after = total_cost * scale;
     result.splits.push_back(rec);
+    progress.segments = num_labels;
+    report(0);
     for (int c = 0; c < p->children && num_labels < target; ++c) propose(child_label[c]);
   }
 

@@ -17,6 +17,7 @@
 #include "algorithms/partition_function.h"
 
 #include <atomic>
+#include <functional>
 #include <vector>
 
 namespace randcuts {
@@ -31,12 +32,31 @@ struct AutoStopRule {
   double cost_growth = 24.0;
 };
 
+// How far a segmentation has come. The number of partition functions it
+// will compute is known only at the end (segments too small to split, or
+// cuts that do not split, need none); `expected_partition_functions` is the
+// count when every proposal splits in two, an upper bound for the usual case.
+struct SegmentationProgress {
+  int segments = 0;                      // current number of segments
+  int target_segments = 0;               // K (max_segments for automatic K)
+  int partition_functions = 0;           // finished
+  int expected_partition_functions = 0;
+  long long samples_done = 0;            // over all partition functions so far
+  long long samples_expected = 0;        // expected_partition_functions x samples
+  double seconds = 0.0;                  // since the segmentation started
+};
+// Called after every sample of every partition function (in order, one call
+// at a time) and after every split; observes only.
+using SegmentationProgressCallback = std::function<void(const SegmentationProgress&)>;
+
 struct HierarchicalSegmentationOptions {
   int num_segments = 0;          // K; 0 = automatic
   int max_segments = 20;         // bound for automatic K
   PartitionOptions sampling;     // per partition function: samples, seed, threads, weighting
+                                 // (its progress callback is replaced when `progress` is set)
   int min_segment_nodes = 8;     // smaller segments are not split further
   AutoStopRule auto_rule;
+  SegmentationProgressCallback progress;  // optional
 };
 
 struct SplitRecord {

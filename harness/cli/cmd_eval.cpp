@@ -12,7 +12,7 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   struct Args {
     std::string psb, out, label, counts = "by-model", models, references = "human,none,every";
     int limit = 0, jobs = 0;
-    bool references_only = false;
+    bool references_only = false, quiet = false;
     MethodArgs method;
     SamplingArgs sampling;
     SegmentationArgs segmentation;
@@ -34,8 +34,10 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   cmd->add_flag("--references-only", a->references_only, "compute only the reference rows");
   cmd->add_option("--jobs", a->jobs, "models evaluated in parallel (0 = all cores); results do not depend on it")
       ->capture_default_str();
+  add_quiet_option(*cmd, a->quiet);
   cmd->callback([a, &registry] {
     BenchmarkRunOptions o;
+    o.quiet = a->quiet;
     o.psb = a->psb;
     o.out = a->out;
     o.method = a->method.resolve(registry);

@@ -18,7 +18,7 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
     std::vector<std::string> meshes, merge;
     unsigned long long seed = 1;
     int threads = 0;
-    bool full = false;
+    bool full = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
   std::string footer = "\nExperiments (NAME):\n";
@@ -38,8 +38,10 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
   cmd->add_option("--merge", a->merge, "combine the results of these shard folders into --out");
   cmd->add_option("--psb", a->psb, "benchmark folder (default: $RANDCUTS_PSB_DIR or $RANDCUTS_DATA_DIR)");
   cmd->add_option("--poses", a->poses, "pose sets folder (default: $RANDCUTS_POSES_DIR or $RANDCUTS_DATA_DIR)");
+  add_quiet_option(*cmd, a->quiet);
   cmd->callback([a, &registry] {
     ExperimentOptions o;
+    o.quiet = a->quiet;
     o.registry = &registry;
     o.command_line = command_line();
     o.out = a->out;

@@ -106,7 +106,7 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
   const int jobs = std::min(resolve_threads(opt.jobs), std::max(total, 1));
   std::string reference_names;
   for (ReferenceRow r : opt.references) reference_names += (reference_names.empty() ? "" : ",") + to_string(r);
-  ProgressLog progress(total);
+  ProgressLog progress(total, !opt.quiet);
   std::cerr << "eval: " << total << " models, rows: " << (opt.references_only ? "" : label + " ")
             << (reference_names.empty() ? "no references" : reference_names) << ", " << jobs << " jobs -> "
             << out.string() << "\n";

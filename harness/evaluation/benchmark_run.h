@@ -28,6 +28,7 @@ struct BenchmarkRunOptions {
   std::set<ReferenceRow> references = {ReferenceRow::Human, ReferenceRow::None, ReferenceRow::Every};
   bool references_only = false;
   int jobs = 0;                    // models in parallel (0 = all cores); results do not depend on it
+  bool quiet = false;              // no progress line per model on stderr
   std::vector<std::string> command_line;  // for provenance
 };
 

@@ -141,7 +141,7 @@ bool run_experiment(const Experiment& e, const ExperimentOptions& o, const std::
   for (const auto* u : mine) todo += !unit_done(unit_path(o, e.name, u->key), u->key);
   std::cerr << e.name << ": " << plan.units.size() << " units, " << mine.size() << " in this shard, " << todo
             << " to compute -> " << o.out << "\n";
-  ProgressLog progress(todo);
+  ProgressLog progress(todo, !o.quiet);
   for (const auto* u : mine) {
     if (stop && stop->load()) break;
     const fs::path p = unit_path(o, e.name, u->key);

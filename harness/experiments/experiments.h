@@ -36,6 +36,7 @@ struct ExperimentOptions {
   std::string psb_dir, poses_dir;    // data folders ("" = not available)
   const Registry* registry = nullptr;  // methods (built-ins, plugins); required
   std::vector<std::string> command_line;  // for provenance
+  bool quiet = false;                // no progress line per unit on stderr
 
   const Registry& methods_registry() const;  // *registry, or InvalidArgumentError
 };
