@@ -1,6 +1,7 @@
 #include "algorithms/mesh_io.h"
 
 #include "algorithms/errors.h"
+#include "algorithms/provenance.h"
 
 #include <algorithm>
 #include <bit>
@@ -767,41 +768,117 @@ TriangleMesh read_mesh(const std::string& path) {
   return read_mesh_from_buffer(buffer, format, path);
 }
 
-void write_ply(const std::string& path, const TriangleMesh& mesh, const VertexColors* vertex_colors,
-               const FaceColors* face_colors) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw IoError(path + ": cannot create file (" + std::strerror(errno) + ")");
-  out << "ply\nformat binary_little_endian 1.0\ncomment written by randcuts\n";
-  out << "element vertex " << mesh.num_vertices() << "\nproperty float x\nproperty float y\nproperty float z\n";
-  if (vertex_colors) out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  out << "element face " << mesh.num_faces() << "\nproperty list uchar int vertex_indices\n";
-  if (face_colors) out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  out << "end_header\n";
-  static_assert(std::endian::native == std::endian::little, "PLY writer assumes a little-endian host");
-  std::string body;
-  body.reserve(mesh.vertices.size() * 15 + mesh.faces.size() * 16);
-  auto put = [&](const auto& value) { body.append(reinterpret_cast<const char*>(&value), sizeof(value)); };
-  for (int v = 0; v < mesh.num_vertices(); ++v) {
-    for (int k = 0; k < 3; ++k) put(static_cast<float>(mesh.vertices[v][k]));
-    if (vertex_colors) for (int k = 0; k < 3; ++k) put((*vertex_colors)[v][k]);
+std::string ply_file_image(const TriangleMesh& mesh, const PlyAttributes& a) {
+  auto check = [](const auto* v, size_t n, const char* what) {
+    if (v && v->size() != n) {
+      throw InvalidArgumentError(std::string("write_ply: ") + what + " has " + std::to_string(v->size()) +
+                                 " entries, expected " + std::to_string(n));
+    }
+  };
+  const size_t nv = mesh.vertices.size(), nf = mesh.faces.size();
+  check(a.vertex_colors, nv, "vertex_colors");
+  check(a.vertex_quality, nv, "vertex_quality");
+  check(a.face_colors, nf, "face_colors");
+  check(a.face_labels, nf, "face_labels");
+  if (a.edge_values && !a.edges) throw InvalidArgumentError("write_ply: edge_values without edges");
+  if (a.edges) check(a.edge_values, a.edges->size(), "edge_values");
+
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by randcuts " + version_string() + "\n";
+  out += "element vertex " + std::to_string(nv) + "\nproperty double x\nproperty double y\nproperty double z\n";
+  if (a.vertex_colors) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  if (a.vertex_quality) out += "property float quality\n";
+  out += "element face " + std::to_string(nf) + "\nproperty list uchar int vertex_indices\n";
+  if (a.face_colors) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  if (a.face_labels) out += "property int label\nproperty float quality\n";
+  if (a.edges) {
+    out += "element edge " + std::to_string(a.edges->size()) + "\nproperty int vertex1\nproperty int vertex2\n";
+    if (a.edge_values) out += "property double value\n";
   }
-  for (int f = 0; f < mesh.num_faces(); ++f) {
+  out += "end_header\n";
+  static_assert(std::endian::native == std::endian::little, "PLY writer assumes a little-endian host");
+  out.reserve(out.size() + nv * 31 + nf * 24 + (a.edges ? a.edges->size() * 16 : 0));
+  auto put = [&](const auto& value) { out.append(reinterpret_cast<const char*>(&value), sizeof(value)); };
+  for (size_t v = 0; v < nv; ++v) {
+    for (int k = 0; k < 3; ++k) put(static_cast<double>(mesh.vertices[v][k]));
+    if (a.vertex_colors) for (int k = 0; k < 3; ++k) put((*a.vertex_colors)[v][k]);
+    if (a.vertex_quality) put((*a.vertex_quality)[v]);
+  }
+  for (size_t f = 0; f < nf; ++f) {
     put(static_cast<unsigned char>(3));
     for (int k = 0; k < 3; ++k) put(static_cast<int32_t>(mesh.faces[f][k]));
-    if (face_colors) for (int k = 0; k < 3; ++k) put((*face_colors)[f][k]);
+    if (a.face_colors) for (int k = 0; k < 3; ++k) put((*a.face_colors)[f][k]);
+    if (a.face_labels) {
+      put(static_cast<int32_t>((*a.face_labels)[f]));
+      put(static_cast<float>((*a.face_labels)[f]));
+    }
   }
-  out.write(body.data(), static_cast<std::streamsize>(body.size()));
-  if (!out) throw IoError(path + ": write error");
+  if (a.edges) {
+    for (size_t e = 0; e < a.edges->size(); ++e) {
+      put(static_cast<int32_t>((*a.edges)[e][0]));
+      put(static_cast<int32_t>((*a.edges)[e][1]));
+      if (a.edge_values) put((*a.edge_values)[e]);
+    }
+  }
+  return out;
+}
+
+void write_ply(const std::string& path, const TriangleMesh& mesh, const PlyAttributes& attributes) {
+  write_file_atomic(path, ply_file_image(mesh, attributes));
+}
+
+void write_ply(const std::string& path, const TriangleMesh& mesh, const VertexColors* vertex_colors,
+               const FaceColors* face_colors) {
+  PlyAttributes a;
+  a.vertex_colors = vertex_colors;
+  a.face_colors = face_colors;
+  write_ply(path, mesh, a);
 }
 
 void write_off(const std::string& path, const TriangleMesh& mesh) {
-  std::ofstream out(path);
-  if (!out) throw IoError(path + ": cannot create file (" + std::strerror(errno) + ")");
-  out.precision(17);
-  out << "OFF\n" << mesh.num_vertices() << " " << mesh.num_faces() << " 0\n";
-  for (const auto& v : mesh.vertices) out << v.x() << " " << v.y() << " " << v.z() << "\n";
-  for (const auto& f : mesh.faces) out << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
-  if (!out) throw IoError(path + ": write error");
+  std::string out = "OFF\n" + std::to_string(mesh.num_vertices()) + " " + std::to_string(mesh.num_faces()) + " 0\n";
+  out.reserve(out.size() + mesh.vertices.size() * 60 + mesh.faces.size() * 24);
+  char buf[128];
+  for (const auto& v : mesh.vertices) {
+    const int n = std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", v.x(), v.y(), v.z());
+    out.append(buf, static_cast<size_t>(n));
+  }
+  for (const auto& f : mesh.faces) {
+    out += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+  }
+  write_file_atomic(path, out);
+}
+
+void write_stl(const std::string& path, const TriangleMesh& mesh) {
+  std::string out(80, '\0');
+  const std::string title = "binary STL written by randcuts";
+  out.replace(0, title.size(), title);
+  auto put = [&](const auto& value) { out.append(reinterpret_cast<const char*>(&value), sizeof(value)); };
+  put(static_cast<uint32_t>(mesh.faces.size()));
+  out.reserve(out.size() + mesh.faces.size() * 50);
+  for (const auto& f : mesh.faces) {
+    const Vec3& a = mesh.vertices[f[0]];
+    const Vec3& b = mesh.vertices[f[1]];
+    const Vec3& c = mesh.vertices[f[2]];
+    Vec3 n = (b - a).cross(c - a);
+    const double len = n.norm();
+    if (len > 0) n /= len;
+    for (int k = 0; k < 3; ++k) put(static_cast<float>(n[k]));
+    for (const Vec3* p : {&a, &b, &c}) {
+      for (int k = 0; k < 3; ++k) put(static_cast<float>((*p)[k]));
+    }
+    put(static_cast<uint16_t>(0));
+  }
+  write_file_atomic(path, out);
+}
+
+void write_mesh(const std::string& path, const TriangleMesh& mesh) {
+  switch (format_from_extension(path)) {
+    case MeshFormat::Off: return write_off(path, mesh);
+    case MeshFormat::Ply: return write_ply(path, mesh);
+    case MeshFormat::Stl: return write_stl(path, mesh);
+    case MeshFormat::Obj: break;
+  }
+  throw FormatError(path + ": cannot write this format (write .off, .ply or .stl)");
 }
 
 }  // namespace randcuts

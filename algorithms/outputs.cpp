@@ -10,10 +10,18 @@
 
 namespace randcuts {
 
-std::string partition_csv(const DualGraph& graph, const std::vector<double>& values) {
+namespace {
+// Arcs in ascending (v0, v1), the order of every partition-function file.
+std::vector<int> arcs_in_file_order(const DualGraph& graph) {
   std::vector<int> order(graph.num_arcs());
   for (int a = 0; a < graph.num_arcs(); ++a) order[a] = a;
   std::sort(order.begin(), order.end(), [&](int a, int b) { return graph.arc_vertices[a] < graph.arc_vertices[b]; });
+  return order;
+}
+}  // namespace
+
+std::string partition_csv(const DualGraph& graph, const std::vector<double>& values) {
+  const std::vector<int> order = arcs_in_file_order(graph);
   std::string out = "v0,v1,value\n";
   out.reserve(out.size() + order.size() * 24);
   for (int a : order) {
@@ -106,11 +114,52 @@ Json cuts_json(const DualGraph& graph, const std::vector<ConsistentCut>& cuts) {
   return list;
 }
 
-VertexColors partition_vertex_colors(const TriangleMesh& mesh, const DualGraph& graph, const std::vector<double>& values) {
+namespace {
+std::vector<double> vertex_maximum(const TriangleMesh& mesh, const DualGraph& graph, const std::vector<double>& values) {
   std::vector<double> v(mesh.num_vertices(), 0.0);
   for (int a = 0; a < graph.num_arcs(); ++a) {
     for (int k = 0; k < 2; ++k) v[graph.arc_vertices[a][k]] = std::max(v[graph.arc_vertices[a][k]], values[a]);
   }
+  return v;
+}
+}  // namespace
+
+std::vector<float> partition_vertex_quality(const TriangleMesh& mesh, const DualGraph& graph,
+                                            const std::vector<double>& values) {
+  const std::vector<double> v = vertex_maximum(mesh, graph, values);
+  return std::vector<float>(v.begin(), v.end());
+}
+
+void write_partition_ply(const std::string& path, const TriangleMesh& mesh, const DualGraph& graph,
+                         const std::vector<double>& values) {
+  const VertexColors colors = partition_vertex_colors(mesh, graph, values);
+  const std::vector<float> quality = partition_vertex_quality(mesh, graph, values);
+  std::vector<std::array<int, 2>> edges;
+  std::vector<double> edge_values;
+  edges.reserve(graph.num_arcs());
+  edge_values.reserve(graph.num_arcs());
+  for (int a : arcs_in_file_order(graph)) {
+    edges.push_back(graph.arc_vertices[a]);
+    edge_values.push_back(values[a]);
+  }
+  PlyAttributes attributes;
+  attributes.vertex_colors = &colors;
+  attributes.vertex_quality = &quality;
+  attributes.edges = &edges;
+  attributes.edge_values = &edge_values;
+  write_ply(path, mesh, attributes);
+}
+
+void write_segmentation_ply(const std::string& path, const TriangleMesh& mesh, const std::vector<int>& face_labels) {
+  const FaceColors colors = segmentation_face_colors(face_labels);
+  PlyAttributes attributes;
+  attributes.face_colors = &colors;
+  attributes.face_labels = &face_labels;
+  write_ply(path, mesh, attributes);
+}
+
+VertexColors partition_vertex_colors(const TriangleMesh& mesh, const DualGraph& graph, const std::vector<double>& values) {
+  const std::vector<double> v = vertex_maximum(mesh, graph, values);
   VertexColors colors(mesh.num_vertices());
   for (int i = 0; i < mesh.num_vertices(); ++i) {
     const auto g = static_cast<unsigned char>(std::lround(220.0 * (1.0 - std::clamp(v[i], 0.0, 1.0))));

@@ -30,8 +30,19 @@ Json cuts_json(const DualGraph& graph, const std::vector<ConsistentCut>& cuts);
 // value of its edges; 0 -> light grey (220), 1 -> black.
 VertexColors partition_vertex_colors(const TriangleMesh& mesh, const DualGraph& graph,
                                      const std::vector<double>& values);
+// Per-vertex quality: the largest partition-function value of a vertex's edges.
+std::vector<float> partition_vertex_quality(const TriangleMesh& mesh, const DualGraph& graph,
+                                            const std::vector<double>& values);
 // Distinct colours per segment label (golden-ratio hue steps).
 FaceColors segmentation_face_colors(const std::vector<int>& face_labels);
+
+// Lossless partition-function PLY: the mesh (double coordinates), per-vertex
+// colours and quality as above, and the element `edge` (int vertex1,
+// vertex2, double value) with every interior edge in the CSV's order.
+void write_partition_ply(const std::string& path, const TriangleMesh& mesh, const DualGraph& graph,
+                         const std::vector<double>& values);
+// Segmentation PLY: per-face colours, `int label` and `float quality` (= label).
+void write_segmentation_ply(const std::string& path, const TriangleMesh& mesh, const std::vector<int>& face_labels);
 
 // The arcs of the dual graph as CSV (per-arc geometry of paper §4 step 1):
 // v0,v1,face0,face1,length,dihedral,weight,cut_cost,traversal_cost.

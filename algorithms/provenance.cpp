@@ -6,6 +6,7 @@
 #include "algorithms/registry.h"
 #include "randcuts_revision.h"
 
+#include <atomic>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -153,16 +154,24 @@ void ensure_parent_directory(const std::string& path) {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   ensure_parent_directory(path);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  // Unique per process and call, so threads writing the same file never share a temporary.
+  static std::atomic<unsigned long long> counter{0};
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  auto fail = [&](const std::string& message) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw IoError(path + ": " + message);
+  };
   {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw IoError(path + ": cannot create file (" + std::strerror(errno) + ")");
+    if (!out) fail(std::string("cannot create file (") + std::strerror(errno) + ")");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    if (!out) throw IoError(path + ": write error");
+    out.close();
+    if (!out) fail("write error");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw IoError(path + ": cannot write (" + ec.message() + ")");
+  if (ec) fail("cannot write (" + ec.message() + ")");
 }
 
 void write_json_file(const std::string& path, const Json& json) { write_file_atomic(path, json.dump(2) + "\n"); }

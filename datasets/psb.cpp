@@ -2,6 +2,7 @@
 
 #include "algorithms/errors.h"
 #include "algorithms/mesh_io.h"
+#include "algorithms/provenance.h"
 
 #include <algorithm>
 #include <charconv>
@@ -134,14 +135,7 @@ void write_seg(const std::string& path, const std::vector<int>& labels) {
     out += std::to_string(l);
     out += '\n';
   }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw IoError(path + ": cannot create file");
-    f << out;
-    if (!f) throw IoError(path + ": write error");
-  }
-  fs::rename(tmp, path);
+  write_file_atomic(path, out);
 }
 
 namespace {

@@ -6,6 +6,7 @@ import os
 import numpy as np
 
 from . import meshio, render
+from .atomic import atomic_path
 
 
 def mpl():
@@ -73,8 +74,9 @@ def finish(fig, out_base, footer=None, bottom=0.02, top=1.0):
 def save(fig, out_base):
     plt = mpl()
     os.makedirs(os.path.dirname(os.path.abspath(out_base)), exist_ok=True)
-    fig.savefig(out_base + ".png", dpi=150)
-    fig.savefig(out_base + ".pdf")
+    for ext, kwargs in ((".png", {"dpi": 150}), (".pdf", {})):
+        with atomic_path(out_base + ext) as tmp:
+            fig.savefig(tmp, **kwargs)
     plt.close(fig)
     print(f"figure: {out_base}.png, {out_base}.pdf")
 

@@ -233,4 +233,6 @@ def save_image(image, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    plt.imsave(path, np.clip(image, 0, 1))
+    from .atomic import atomic_path
+    with atomic_path(path) as tmp:
+        plt.imsave(tmp, np.clip(image, 0, 1))

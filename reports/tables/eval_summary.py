@@ -13,6 +13,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from rclib.atomic import write_text  # noqa: E402
 from rclib.tables import markdown_table, latex_table, provenance_line  # noqa: E402
 
 METRICS = [("cut_discrepancy", "CD"), ("hamming", "HD"), ("hamming_rm", "Rm"), ("hamming_rf", "Rf"),
@@ -58,12 +59,11 @@ def main(argv=None):
             "RI = 1 - Rand Index, GCE/LCE = consistency errors (a = segEval's area variants).", "",
             markdown_table(header, body), "", "## Rand Index (1 - RI) per category", "",
             markdown_table(cat_header, cat_body), ""]
-    with open(args.output, "w") as f:
-        f.write("\n".join(text))
+    write_text(args.output, "\n".join(text))
     if args.latex:
-        with open(args.latex, "w") as f:
-            f.write(latex_table(header, body, caption="Benchmark metrics (lower is better). " + prov.strip("*")))
-            f.write(latex_table(cat_header, cat_body, caption="Rand Index per category"))
+        write_text(args.latex,
+                   latex_table(header, body, caption="Benchmark metrics (lower is better). " + prov.strip("*"))
+                   + latex_table(cat_header, cat_body, caption="Rand Index per category"))
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@ from collections import defaultdict
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from rclib import meshio  # noqa: E402
+from rclib.atomic import write_text  # noqa: E402
 from rclib.tables import latex_table, markdown_table, provenance_line  # noqa: E402
 
 
@@ -147,11 +148,9 @@ def main(argv=None):
                 markdown_table(header, body), ""]
         tex.append(latex_table(header, body, caption="Randomization strategies"))
 
-    with open(a.output, "w") as f:
-        f.write("\n".join(out))
+    write_text(a.output, "\n".join(out))
     if a.latex:
-        with open(a.latex, "w") as f:
-            f.write("\n".join(tex))
+        write_text(a.latex, "\n".join(tex))
     print(f"table: {a.output}")
 
 

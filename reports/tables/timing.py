@@ -11,6 +11,7 @@ from collections import defaultdict
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from rclib import meshio  # noqa: E402
+from rclib.atomic import write_text  # noqa: E402
 from rclib.tables import latex_table, markdown_table, provenance_line  # noqa: E402
 
 
@@ -43,11 +44,9 @@ def main(argv=None):
     prov = provenance_line(a.meta)
     text = "# Timing ladder\n\n" + (prov + "\n\n" if prov else "") + \
         "Exponent: least-squares slope of log(time) against log(faces).\n\n" + markdown_table(header, body) + "\n"
-    with open(a.output, "w") as f:
-        f.write(text)
+    write_text(a.output, text)
     if a.latex:
-        with open(a.latex, "w") as f:
-            f.write(latex_table(header, body, caption="Compute time by face count. " + prov))
+        write_text(a.latex, latex_table(header, body, caption="Compute time by face count. " + prov))
     print(f"table: {a.output}")
 
 
