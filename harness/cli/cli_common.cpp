@@ -5,6 +5,7 @@
 #include "algorithms/parallel.h"
 #include "algorithms/progress.h"
 
+#include <algorithm>
 #include <iostream>
 
 namespace randcuts {
@@ -124,6 +125,26 @@ Json sampling_json(const PartitionOptions& o, const PartitionResult& r) {
           {"interrupted", r.interrupted},
           {"threads", r.threads},
           {"weighting", to_string(o.weighting)}};
+}
+
+void add_quiet_option(CLI::App& cmd, bool& quiet) {
+  cmd.add_flag("-q,--quiet", quiet, "no progress lines on stderr");
+}
+
+SamplingProgressCallback sampling_progress(ProgressMeter& meter, const std::string& what) {
+  return [&meter, what](const SamplingProgress& p) {
+    meter.update(what + ": " + progress_text(p.done, p.total, p.seconds, "samples"), p.done == p.total);
+  };
+}
+
+SegmentationProgressCallback segmentation_progress(ProgressMeter& meter, const std::string& what) {
+  return [&meter, what](const SegmentationProgress& p) {
+    const int pfs_expected = std::max(p.expected_partition_functions, p.partition_functions);
+    const long long samples_expected = std::max(p.samples_expected, p.samples_done);
+    meter.update(what + ": " + std::to_string(p.segments) + "/" + std::to_string(p.target_segments) + " segments, " +
+                 std::to_string(p.partition_functions) + "/~" + std::to_string(pfs_expected) +
+                 " partition functions, " + progress_text(p.samples_done, samples_expected, p.seconds, "samples"));
+  };
 }
 
 void print_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {

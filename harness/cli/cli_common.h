@@ -7,6 +7,7 @@
 #include "algorithms/registry.h"
 #include "algorithms/provenance.h"
 #include "algorithms/pipeline.h"
+#include "algorithms/progress.h"
 
 #include <CLI/CLI.hpp>
 
@@ -82,6 +83,13 @@ struct SegmentationArgs {
 void add_segmentation_options(CLI::App& cmd, SegmentationArgs& args);
 // "auto" -> 0, else a positive integer.
 int parse_segment_count(const std::string& text);
+
+// --quiet: no progress on stderr. Sampling commands report progress through
+// the library's callbacks into a ProgressMeter (one updating line on a
+// terminal, a line every few seconds otherwise); the meter must outlive the run.
+void add_quiet_option(CLI::App& cmd, bool& quiet);
+SamplingProgressCallback sampling_progress(ProgressMeter& meter, const std::string& what);
+SegmentationProgressCallback segmentation_progress(ProgressMeter& meter, const std::string& what);
 
 // Prints "<what>: <path>" lines for the files a command wrote.
 void print_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);

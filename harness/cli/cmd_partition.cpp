@@ -27,6 +27,7 @@ struct PartitionArgs {
   int top = 10;
   int save_samples = 0;
   std::string samples_dir;
+  bool quiet = false;
 };
 
 void add_common(CLI::App& cmd, PartitionArgs& a) {
@@ -34,11 +35,12 @@ void add_common(CLI::App& cmd, PartitionArgs& a) {
   add_method_options(cmd, a.method);
   add_sampling_options(cmd, a.sampling);
   add_graph_options(cmd, a.graph);
-  cmd.add_option("--ply", a.ply, "write a PLY with per-vertex colours from the partition function (MeshLab)");
+  cmd.add_option("--ply", a.ply, "also write the partition function as PLY (edge values, vertex quality and colours; MeshLab)");
   cmd.add_option("--convergence", a.convergence,
                  "write iteration,max_change,rms_change of the running estimate against the final one");
   cmd.add_option("--save-samples", a.save_samples, "write the first N sampled segmentations as .seg files");
   cmd.add_option("--samples-dir", a.samples_dir, "folder for --save-samples (sample_0000.seg, ...)");
+  add_quiet_option(cmd, a.quiet);
 }
 
 // Output paths after the deprecated spellings are mapped (see cli_common.h).
@@ -82,7 +84,10 @@ void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
   options.track_convergence = !a.convergence.empty();
   const LoadedMesh m = load_mesh(a.mesh, a.graph.options());
   const MeshContext ctx{m.mesh, m.graph};
+  ProgressMeter meter(!a.quiet);
+  options.progress = sampling_progress(meter, with_cuts ? "cuts" : "partition");
   const PartitionResult result = partition_function_of(ctx, registry, values, options, &interrupt_flag());
+  meter.finish();
 
   std::vector<std::pair<std::string, std::string>> outputs;
   if (!paths.csv.empty()) {
@@ -90,10 +95,8 @@ void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
     outputs.emplace_back("partition function", paths.csv);
   }
   if (!a.ply.empty()) {
-    ensure_parent_directory(a.ply);
-    const VertexColors colors = partition_vertex_colors(m.mesh, m.graph, result.value);
-    write_ply(a.ply, m.mesh, &colors);
-    outputs.emplace_back("coloured mesh", a.ply);
+    write_partition_ply(a.ply, m.mesh, m.graph, result.value);
+    outputs.emplace_back("partition function (PLY)", a.ply);
   }
   if (a.save_samples > 0) {
     if (a.samples_dir.empty()) throw InvalidArgumentError("--save-samples needs --samples-dir");

@@ -56,6 +56,7 @@ void add_segment_command(CLI::App& app, Registry& registry) {
     MethodArgs method;
     SamplingArgs sampling;
     SegmentationArgs segmentation;
+    bool quiet = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("segment", "segment a mesh with the most consistent cuts (paper section 7.2)");
@@ -65,25 +66,27 @@ void add_segment_command(CLI::App& app, Registry& registry) {
   add_segmentation_options(*cmd, a->segmentation);
   add_graph_options(*cmd, a->graph);
   cmd->add_option("-o,--output", a->seg, "segmentation (.seg: one label per input face, 0..K-1)")->required();
-  cmd->add_option("--ply", a->ply, "PLY with one colour per segment");
+  cmd->add_option("--ply", a->ply, "also write a PLY with a label and a colour per face");
   add_meta_option(*cmd, a->meta);
+  add_quiet_option(*cmd, a->quiet);
   cmd->callback([a, &registry] {
     const auto t0 = Clock::now();
     const std::string meta_path = a->meta.path();
     const OptionValues values = a->method.resolve(registry);
     const PartitionOptions sampling = a->sampling.options();
-    const SegmentPipelineOptions options = a->segmentation.options(sampling, a->graph.options());
+    SegmentPipelineOptions options = a->segmentation.options(sampling, a->graph.options());
     const LoadedMesh m = load_mesh(a->mesh, a->graph.options());
+    ProgressMeter meter(!a->quiet);
+    options.progress = segmentation_progress(meter, "segment");
     const SegmentPipelineResult r = segment_mesh(m.mesh, m.graph, registry, values, options, &interrupt_flag());
+    meter.finish();
     std::vector<std::pair<std::string, std::string>> outputs;
     ensure_parent_directory(a->seg);
     write_seg(a->seg, r.face_labels);
     outputs.emplace_back("segmentation", a->seg);
     if (!a->ply.empty()) {
-      ensure_parent_directory(a->ply);
-      const FaceColors colors = segmentation_face_colors(r.face_labels);
-      write_ply(a->ply, m.mesh, nullptr, &colors);
-      outputs.emplace_back("coloured segmentation", a->ply);
+      write_segmentation_ply(a->ply, m.mesh, r.face_labels);
+      outputs.emplace_back("segmentation (PLY)", a->ply);
     }
     if (!meta_path.empty()) {
       Json j = provenance_json(command_line(), registry);

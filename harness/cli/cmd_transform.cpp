@@ -3,6 +3,7 @@
 #include "algorithms/decimation.h"
 #include "algorithms/errors.h"
 #include "algorithms/mesh_io.h"
+#include "datasets/synthetic_shapes.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
 #include "harness/experiments/common.h"
@@ -21,14 +22,16 @@ void add_transform_command(CLI::App& app, Registry& /*registry*/) {
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("transform", "decimate a mesh and/or add vertex noise (as the experiments do)");
   cmd->add_option("mesh", a->mesh, "mesh file")->required();
-  cmd->add_option("--faces", a->faces, "quadric-decimate to this many faces (0 = keep)");
+  cmd->add_option("--faces", a->faces, "bring to this many faces: midpoint-subdivide while fewer, then quadric-decimate (0 = keep)");
   cmd->add_option("--noise", a->noise, "move vertices by N(0, sigma x mean edge length) along random directions");
   cmd->add_option("--noise-seed", a->noise_seed, "seed of the noise")->capture_default_str();
-  cmd->add_option("-o,--output", a->out, "output mesh (.off or .ply)")->required();
+  cmd->add_option("-o,--output", a->out, "output mesh (.off, .ply or .stl)")->required();
   cmd->callback([a] {
+    format_from_extension(a->out);  // a bad output name fails before any work
     if (a->faces < 0 || a->noise < 0) throw InvalidArgumentError("--faces and --noise must not be negative");
     TriangleMesh mesh = read_mesh(a->mesh);
     if (a->faces > 0) {
+      while (mesh.num_faces() < a->faces) mesh = subdivide_midpoint(mesh);  // as the timing ladder does
       DecimationOptions d;
       d.target_faces = a->faces;
       mesh = decimate(mesh, d).mesh;
@@ -37,9 +40,7 @@ void add_transform_command(CLI::App& app, Registry& /*registry*/) {
       const DualGraph g = build_dual_graph(mesh);
       mesh = add_vertex_noise(mesh, a->noise, mean_edge_length(g), a->noise_seed);
     }
-    ensure_parent_directory(a->out);
-    if (format_from_extension(a->out) == MeshFormat::Ply) write_ply(a->out, mesh);
-    else write_off(a->out, mesh);
+    write_mesh(a->out, mesh);
     std::cerr << a->mesh << " -> " << with_commas(mesh.num_faces()) << " faces\n";
     print_outputs({{"mesh", a->out}});
   });
