@@ -28,6 +28,7 @@ option(RANDCUTS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${RANDCUT
 option(RANDCUTS_BUILD_CLI "Build the randcuts program" ON)
 option(RANDCUTS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RANDCUTS_INSTALL "Generate install rules (program, libraries, headers, CMake package)" ON)
+option(RANDCUTS_BUILD_VIEWER "Bundle the viewer page (viewer/, needs Node.js and npm ci)" ON)
 
 include(GNUInstallDirs)
 
@@ -89,6 +90,12 @@ target_include_directories(randcuts_library PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/randcuts>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+# The viewer page template (viewer/), filled by `randcuts view`.
+set(RANDCUTS_VIEWER_TEMPLATE ${PROJECT_BINARY_DIR}/viewer/randcuts-viewer.html)
+if(RANDCUTS_BUILD_CLI)
+  add_subdirectory(viewer)
+endif()
 
 add_subdirectory(harness)
 

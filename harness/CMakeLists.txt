@@ -21,6 +21,7 @@ add_library(randcuts_harness SHARED
   cli/cmd_run.cpp
   cli/cmd_segment.cpp
   cli/cmd_transform.cpp
+  cli/cmd_view.cpp
   evaluation/benchmark_run.cpp
   evaluation/evaluation.cpp
   evaluation/reports_bridge.cpp
@@ -38,6 +39,12 @@ add_library(randcuts::harness ALIAS randcuts_harness)
 set_target_properties(randcuts_harness PROPERTIES EXPORT_NAME harness
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(randcuts_harness PUBLIC randcuts_library PRIVATE CLI11::CLI11)
+# The viewer page template (viewer/, bundled by the build when Node.js is there).
+set_source_files_properties(cli/cmd_view.cpp PROPERTIES COMPILE_DEFINITIONS
+  "RANDCUTS_VIEWER_TEMPLATE_BUILD=\"${RANDCUTS_VIEWER_TEMPLATE}\";RANDCUTS_VIEWER_TEMPLATE_INSTALLED=\"${RANDCUTS_INSTALL_FULL_DATADIR}/viewer/randcuts-viewer.html\"")
+if(TARGET randcuts_viewer)
+  add_dependencies(randcuts_harness randcuts_viewer)
+endif()
 
 add_executable(randcuts cli/main.cpp)
 target_link_libraries(randcuts PRIVATE randcuts_harness)

@@ -14,6 +14,7 @@ RANDCUTS_PACKAGES=(
   libspectra-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
+  nodejs npm chromium
 )
 
 log() { printf '[randcuts] %s\n' "$*" >&2; }
@@ -28,12 +29,34 @@ as_root() {
 install_packages() {
   local missing=()
   for p in "${RANDCUTS_PACKAGES[@]}"; do
+    # A Node.js that brings its own npm (e.g. NodeSource's nodejs, which
+    # conflicts with Debian's npm package) counts as npm.
+    if [ "$p" = npm ] && command -v npm >/dev/null 2>&1; then continue; fi
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
-  if [ ${#missing[@]} -eq 0 ]; then return 0; fi
-  log "installing Debian packages: ${missing[*]}"
-  as_root env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  if [ ${#missing[@]} -gt 0 ]; then
+    log "installing Debian packages: ${missing[*]}"
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  fi
+  install_viewer_packages
+}
+
+# The viewer's npm packages (three.js, esbuild, playwright-core; pinned by
+# viewer/package-lock.json), once per lockfile change: this step uses the
+# network, the build then bundles the page offline. Without npm the build
+# goes on with the viewer disabled.
+install_viewer_packages() {
+  local dir="$RANDCUTS_ROOT/viewer"
+  local stamp="$dir/node_modules/.package-lock.json"
+  if [ -f "$stamp" ] && [ "$stamp" -nt "$dir/package-lock.json" ]; then return 0; fi
+  if ! command -v npm >/dev/null 2>&1; then
+    log "npm not found: the viewer page will not be built"
+    return 0
+  fi
+  log "installing the viewer's npm packages (npm ci in viewer/)"
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null) ||
+    log "npm ci failed: the viewer page will not be built"
 }
 
 build_project() {

@@ -39,5 +39,6 @@ void add_field_command(CLI::App& app, Registry& registry);
 void add_transform_command(CLI::App& app, Registry& registry);
 void add_eval_command(CLI::App& app, Registry& registry);
 void add_experiment_command(CLI::App& app, Registry& registry);
+void add_view_command(CLI::App& app, Registry& registry);
 
 }  // namespace randcuts

@@ -6,6 +6,7 @@
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/cli_state.h"
+#include "harness/cli/view_page.h"
 #include "algorithms/outputs.h"
 #include "algorithms/pipeline.h"
 #include "algorithms/progress.h"
@@ -23,6 +24,8 @@ void add_run_command(CLI::App& app, Registry& registry) {
     MethodArgs method;
     SamplingArgs sampling;
     SegmentationArgs segmentation;
+    bool quiet = false;
+    bool no_view = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -34,23 +37,27 @@ void add_run_command(CLI::App& app, Registry& registry) {
   add_sampling_options(*cmd, a->sampling);
   add_segmentation_options(*cmd, a->segmentation);
   add_graph_options(*cmd, a->graph);
+  add_quiet_option(*cmd, a->quiet);
+  cmd->add_flag("--no-view", a->no_view, "do not write view.html (the interactive viewer page)");
   cmd->callback([a, &registry] {
     const auto t0 = Clock::now();
     const OptionValues values = a->method.resolve(registry);
     PartitionOptions sampling = a->sampling.options();
     sampling.track_convergence = true;
-    const SegmentPipelineOptions seg_options = a->segmentation.options(sampling, a->graph.options());
+    SegmentPipelineOptions seg_options = a->segmentation.options(sampling, a->graph.options());
     const LoadedMesh m = load_mesh(a->mesh, a->graph.options());
     const std::string dir = a->out;
     std::filesystem::create_directories(dir);
     std::vector<std::pair<std::string, std::string>> outputs;
 
     // 1. Partition function and most consistent cuts on the full mesh.
+    ProgressMeter partition_meter(!a->quiet);
+    sampling.progress = sampling_progress(partition_meter, "run: partition function");
     const PartitionResult pf = partition_function_of(MeshContext{m.mesh, m.graph}, registry, values, sampling, &interrupt_flag());
+    partition_meter.finish();
     write_partition_csv(dir + "/partition.csv", m.graph, pf.value);
     outputs.emplace_back("partition function", dir + "/partition.csv");
-    const VertexColors colors = partition_vertex_colors(m.mesh, m.graph, pf.value);
-    write_ply(dir + "/partition.ply", m.mesh, &colors);
+    write_partition_ply(dir + "/partition.ply", m.mesh, m.graph, pf.value);
     outputs.emplace_back("partition function (PLY)", dir + "/partition.ply");
     if (!pf.convergence.empty()) {
       write_convergence_csv(dir + "/convergence.csv", pf.convergence);
@@ -67,11 +74,13 @@ void add_run_command(CLI::App& app, Registry& registry) {
     // 2. Segmentation (section 7.2), unless interrupted already.
     SegmentPipelineResult seg;
     if (!pf.interrupted) {
+      ProgressMeter segmentation_meter(!a->quiet);
+      seg_options.progress = segmentation_progress(segmentation_meter, "run: segmentation");
       seg = segment_mesh(m.mesh, m.graph, registry, values, seg_options, &interrupt_flag());
+      segmentation_meter.finish();
       write_seg(dir + "/segmentation.seg", seg.face_labels);
       outputs.emplace_back("segmentation", dir + "/segmentation.seg");
-      const FaceColors face_colors = segmentation_face_colors(seg.face_labels);
-      write_ply(dir + "/segmentation.ply", m.mesh, nullptr, &face_colors);
+      write_segmentation_ply(dir + "/segmentation.ply", m.mesh, seg.face_labels);
       outputs.emplace_back("segmentation (PLY)", dir + "/segmentation.ply");
     }
     Json j = provenance_json(command_line(), registry);
@@ -87,6 +96,19 @@ void add_run_command(CLI::App& app, Registry& registry) {
                             {"total", seconds_since(t0)}};
     write_json_file(dir + "/run.json", j);
     outputs.emplace_back("run metadata", dir + "/run.json");
+    // 3. The viewer page of the folder just written.
+    if (!a->no_view) {
+      if (viewer_template_path().empty()) {
+        std::cerr << "randcuts: warning: view.html not written: the viewer page was not built (needs Node.js and "
+                     "npm; run `npm ci` in viewer/ and rebuild)\n";
+      } else {
+        ViewOptions view;
+        view.results = dir;
+        view.mesh = m.path;
+        write_file_atomic(dir + "/view.html", view_page(gather_view_data(view, registry)));
+        outputs.emplace_back("viewer page", dir + "/view.html");
+      }
+    }
     std::cerr << values.method() << ": " << pf.samples_completed << " samples in " << pf.seconds << " s; "
               << seg.num_segments << " segments\n";
     print_outputs(outputs);

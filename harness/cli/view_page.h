@@ -1,0 +1,42 @@
+// The interactive viewer page (`randcuts view`, and `run`'s view.html): the
+// C++ side gathers a result folder's data (mesh, partition function, ranked
+// cuts, segmentations, metrics, provenance) into JSON and embeds it in the
+// page that the build bundled from viewer/ (three.js); everything the page
+// shows is computed in the page.
+#pragma once
+
+#include "algorithms/provenance.h"
+
+#include <string>
+#include <vector>
+
+namespace randcuts {
+
+class Registry;
+
+struct ViewOptions {
+  std::string results;               // a result folder (run, partition, cuts, segment, eval) or one file of it
+  std::string mesh;                  // the mesh; default: the input recorded in the results' metadata
+  std::string compare;               // a second result folder on the same mesh, shown side by side
+  std::vector<std::string> segs;     // more segmentations of the mesh to compare (e.g. human ones)
+  int model = 0;                     // eval folder: the model (0 = the first evaluated)
+  std::vector<std::string> methods;  // eval folder: the rows to show (default: every method, then Human)
+  std::string title;
+};
+
+// Gathers the page's data. Throws IoError / FormatError naming the file.
+Json gather_view_data(const ViewOptions& options, const Registry& registry);
+
+// Where the page template is: $RANDCUTS_VIEWER_TEMPLATE, the build tree, the
+// installed data folder; "" when the build had no Node.js (viewer disabled).
+std::string viewer_template_path();
+
+// The page: the template with `data` embedded. Throws IoError when the
+// template is missing.
+std::string view_page(const Json& data);
+
+// Default output of `view` for `results`: <folder>/view.html, or
+// <folder>/view-<model>.html for an eval folder.
+std::string default_view_path(const ViewOptions& options);
+
+}  // namespace randcuts
