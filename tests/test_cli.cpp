@@ -2,6 +2,7 @@
 #include "algorithms/mesh_io.h"
 #include "datasets/synthetic_shapes.h"
 #include "algorithms/provenance.h"
+#include "harness/cli/view_page.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
@@ -29,7 +30,7 @@ std::string creature_file(const std::string& dir, int subdivisions = 2) {
   return path;
 }
 
-const char* kSubcommands[] = {"info", "list", "graph", "partition", "cuts", "segment", "run", "compare"};
+const char* kSubcommands[] = {"info", "list", "graph", "partition", "cuts", "segment", "run", "compare", "view"};
 
 TEST(Cli, EverySubcommandHasHelp) {
   EXPECT_EQ(run_cli("--help").exit_code, 0);
@@ -190,6 +191,109 @@ TEST(Cli, CutsAndSegmentAndRun) {
   r = run_cli("compare '" + mesh + "' '" + dir + "/s.seg' '" + dir + "/out/segmentation.seg'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Json::parse(r.out).contains("rand_index"));
+}
+
+// The JSON a viewer page embeds.
+Json page_data(const std::string& page_path) {
+  const std::string page = read_file(page_path);
+  const std::string open = "<script id=\"randcuts-data\" type=\"application/json\">";
+  const size_t at = page.find(open);
+  if (at == std::string::npos) return Json();
+  const size_t end = page.find("</script>", at);
+  return Json::parse(page.substr(at + open.size(), end - at - open.size()));
+}
+
+bool viewer_built() { return !viewer_template_path().empty(); }
+
+TEST(Cli, ProgressOnStderrUnlessQuietAndResultsUnchanged) {
+  const std::string dir = test::temp_dir("cli-progress");
+  const std::string mesh = creature_file(dir);
+  ::setenv("RANDCUTS_PROGRESS_INTERVAL", "0", 1);  // a line per update when stderr is a file
+  auto r = run_cli("partition '" + mesh + "' -n 50 -o '" + dir + "/a.csv'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("partition: 50/50 samples"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("samples/s"), std::string::npos);
+  EXPECT_NE(r.err.find("partition: 1/50 samples"), std::string::npos) << "periodic lines, not only the last";
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << "no carriage returns in a log file";
+  r = run_cli("partition '" + mesh + "' -n 50 --quiet --threads 1 -o '" + dir + "/b.csv'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("samples/s"), std::string::npos) << r.err;
+  EXPECT_EQ(read_file(dir + "/a.csv"), read_file(dir + "/b.csv")) << "progress must not change results";
+  r = run_cli("segment '" + mesh + "' -k 4 -n 30 -o '" + dir + "/s.seg'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("segment: 4/4 segments"), std::string::npos) << r.err;
+  r = run_cli("segment '" + mesh + "' -k 4 -n 30 -q -o '" + dir + "/q.seg'");
+  EXPECT_EQ(r.err.find("segments,"), std::string::npos) << r.err;
+  EXPECT_EQ(read_file(dir + "/s.seg"), read_file(dir + "/q.seg"));
+  r = run_cli("run '" + mesh + "' -k 3 -n 30 --no-view --out '" + dir + "/run'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("run: partition function: 30/30 samples"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("run: segmentation: 3/3 segments"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run/view.html")) << "--no-view";
+  ::unsetenv("RANDCUTS_PROGRESS_INTERVAL");
+  // On a terminal: one line rewritten with "\r" (script(1) gives the command a pseudo-terminal).
+  if (std::system("command -v script >/dev/null 2>&1") == 0) {
+    const char* cli = std::getenv("RANDCUTS_CLI");
+    const std::string binary = cli ? cli : RANDCUTS_CLI;
+    const std::string cmd = "script -qec \"'" + binary + "' partition '" + mesh + "' -n 3000 -o '" + dir +
+                            "/t.csv'\" /dev/null > '" + dir + "/tty.txt' 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const std::string tty = read_file(dir + "/tty.txt");
+    EXPECT_NE(tty.find("\rpartition: "), std::string::npos) << tty.substr(0, 300);
+    EXPECT_NE(tty.find("3,000/3,000 samples"), std::string::npos);
+  }
+}
+
+TEST(Cli, ViewPagesOfEveryResultFolder) {
+  if (!viewer_built()) GTEST_SKIP() << "the viewer page was not built (no Node.js / npm ci)";
+  const std::string dir = test::temp_dir("cli-view");
+  const std::string mesh = creature_file(dir);
+  // run writes view.html with the partition function, cuts and segmentation.
+  auto r = run_cli("run '" + mesh + "' -k 4 -n 40 -q --out '" + dir + "/run'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("viewer page: " + dir + "/run/view.html"), std::string::npos);
+  Json d = page_data(dir + "/run/view.html");
+  ASSERT_TRUE(d.is_object());
+  EXPECT_EQ(d["format"], "randcuts-view");
+  EXPECT_EQ(d["mesh"]["faces"], make_voxel_creature(2).mesh.num_faces());
+  EXPECT_EQ(d["mesh"]["indices"]["length"].get<int>(), 3 * make_voxel_creature(2).mesh.num_faces());
+  ASSERT_EQ(d["panels"].size(), 1u);
+  const Json& p = d["panels"][0];
+  EXPECT_EQ(p["cuts"].size(), 10u);
+  EXPECT_EQ(p["cuts"][0]["rank"], 1);
+  EXPECT_TRUE(p["cuts"][0].contains("consistency") && p["cuts"][0].contains("multiplicity") && p["cuts"][0].contains("length"));
+  EXPECT_EQ(p["segmentation"]["segments"], 4);
+  EXPECT_GT(p["partition"]["nonzero_edges"].get<int>(), 0);
+  EXPECT_EQ(p["meta"]["run.json"]["command"], "run");
+  // partition output without metadata: the mesh must be named.
+  r = run_cli("partition '" + mesh + "' -n 20 -q -o '" + dir + "/pf/pf.csv'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_cli("view '" + dir + "/pf'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "randcuts: error: " + dir + "/pf: no metadata names the mesh (run.json, cuts.json or --meta); give it with --mesh\n");
+  r = run_cli("view '" + dir + "/pf' --mesh '" + mesh + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(page_data(dir + "/pf/view.html")["panels"][0]["partition"].is_null());
+  // cuts output beside a segment output: side by side, plus another segmentation with metrics.
+  ASSERT_EQ(run_cli("cuts '" + mesh + "' -n 30 -q -o '" + dir + "/c/cuts.json'").exit_code, 0);
+  ASSERT_EQ(run_cli("segment '" + mesh + "' -k 3 -n 30 -q -o '" + dir + "/s/s.seg' --meta '" + dir + "/s/meta.json'").exit_code, 0);
+  r = run_cli("view '" + dir + "/run' --compare '" + dir + "/s' --seg '" + dir + "/s/s.seg' -o '" + dir + "/both.html'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  d = page_data(dir + "/both.html");
+  ASSERT_EQ(d["panels"].size(), 3u);
+  EXPECT_EQ(d["panels"][1]["segmentation"]["segments"], 3);
+  EXPECT_TRUE(d["panels"][2]["metrics_vs_first"]["values"].contains("rand_index"));
+  r = run_cli("view '" + dir + "/c'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(page_data(dir + "/c/view.html")["panels"][0]["cuts"].size(), 10u);
+  // Bad input: one line naming the file.
+  write_file_atomic(dir + "/bad/s.seg", "0\n1\n");
+  r = run_cli("view '" + dir + "/bad' --mesh '" + mesh + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.err), 1);
+  EXPECT_NE(r.err.find(dir + "/bad/s.seg"), std::string::npos) << r.err;
+  r = run_cli("view '" + dir + "/nothing-here'");
+  EXPECT_EQ(r.err, "randcuts: error: " + dir + "/nothing-here: no such file or folder\n");
 }
 
 TEST(Cli, InterruptSavesFinishedSamples) {

@@ -80,6 +80,25 @@ TEST_F(Eval, SmallSubsetEndToEnd) {
   EXPECT_NE(r.err.find("RI"), std::string::npos);
 }
 
+TEST_F(Eval, ViewerPageComparesMethodsAndAHumanSegmentation) {
+  const std::string out = test::temp_dir("eval-view");
+  ASSERT_EQ(test::run_cli("eval '" + psb_ + "' --models 342 -n 30 -q --out '" + out + "'").exit_code, 0);
+  ASSERT_EQ(test::run_cli("eval '" + psb_ + "' --models 342 -m concavity --max-faces 0 --references off -q --out '" + out + "'")
+                .exit_code, 0);
+  const Json data = Json::parse(test::run_cli("view '" + out + "' --json").out);
+  EXPECT_EQ(data["eval_model"], 342);
+  // Rows: this run's method, the other method of the folder, then a human segmentation.
+  ASSERT_EQ(data["panels"].size(), 3u);
+  EXPECT_EQ(data["panels"][0]["name"], "concavity");
+  EXPECT_EQ(data["panels"][1]["name"], "mincut");
+  EXPECT_EQ(data["panels"][2]["kind"], "human");
+  const Json mincut = Json::parse(read_file(out + "/results/mincut/342.json"));
+  EXPECT_EQ(data["panels"][1]["metrics"]["values"]["rand_index"], mincut["metrics"]["rand_index"]);
+  EXPECT_TRUE(data["panels"][2]["metrics_vs_first"]["values"].contains("rand_index"));
+  EXPECT_EQ(data["mesh"]["faces"].get<int>(), read_mesh(psb_ + "/data/off/342.off").num_faces());
+  EXPECT_EQ(test::run_cli("view '" + out + "' --model 1 --json").exit_code, 2) << "model 1 was not evaluated";
+}
+
 TEST_F(Eval, RejectsBadArguments) {
   const std::string out = test::temp_dir("eval-bad");
   EXPECT_EQ(test::run_cli("eval '" + psb_ + "' --models 261 --out '" + out + "'").exit_code, 2);  // Spring: excluded

@@ -2,6 +2,7 @@
 #include "algorithms/outputs.h"
 
 #include "algorithms/errors.h"
+#include "algorithms/mesh_io.h"
 #include "algorithms/options.h"
 #include "datasets/psb.h"
 #include "datasets/synthetic_shapes.h"
@@ -10,8 +11,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <thread>
 
 namespace randcuts {
 namespace {
@@ -114,6 +119,137 @@ TEST(Outputs, ColoursAreGreyToBlackAndDistinctPerSegment) {
   EXPECT_EQ(f[0], f[3]);
   EXPECT_NE(f[0], f[1]);
   EXPECT_NE(f[1], f[2]);
+}
+
+// The binary body after "end_header\n".
+std::string ply_body(const std::string& file) {
+  const size_t at = file.find("end_header\n");
+  return file.substr(at + 11);
+}
+
+TEST(Outputs, PartitionPlyKeepsEveryValueAndReadsBack) {
+  const TriangleMesh mesh = make_voxel_creature(1).mesh;
+  const DualGraph g = build_dual_graph(mesh);
+  std::vector<double> values(g.num_arcs());
+  for (int a = 0; a < g.num_arcs(); ++a) values[a] = a % 3 == 0 ? 0.0 : 1.0 / (3.0 + a);  // not representable as float
+  const std::string dir = test::temp_dir("outputs-ply");
+  write_partition_ply(dir + "/pf.ply", mesh, g, values);
+  const std::string file = read_file(dir + "/pf.ply");
+  const std::string header = file.substr(0, file.find("end_header\n"));
+  const std::string expected = "ply\nformat binary_little_endian 1.0\ncomment written by randcuts " + version_string() +
+                               "\nelement vertex " + std::to_string(mesh.num_vertices()) +
+                               "\nproperty double x\nproperty double y\nproperty double z\n"
+                               "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float quality\n"
+                               "element face " + std::to_string(mesh.num_faces()) +
+                               "\nproperty list uchar int vertex_indices\n"
+                               "element edge " + std::to_string(g.num_arcs()) +
+                               "\nproperty int vertex1\nproperty int vertex2\nproperty double value\n";
+  EXPECT_EQ(header, expected);
+  // The edge element: the CSV's rows, bit for bit.
+  const std::string body = ply_body(file);
+  const size_t vertex_bytes = mesh.vertices.size() * (24 + 3 + 4), face_bytes = mesh.faces.size() * 13;
+  ASSERT_EQ(body.size(), vertex_bytes + face_bytes + g.num_arcs() * 16u);
+  const std::vector<double> from_csv = [&] {
+    write_partition_csv(dir + "/pf.csv", g, values);
+    return read_partition_csv(dir + "/pf.csv", g);
+  }();
+  std::map<std::pair<int, int>, double> by_edge;
+  for (int a = 0; a < g.num_arcs(); ++a) by_edge[{g.arc_vertices[a][0], g.arc_vertices[a][1]}] = from_csv[a];
+  std::pair<int, int> previous{-1, -1};
+  for (int e = 0; e < g.num_arcs(); ++e) {
+    int32_t v[2];
+    double value;
+    std::memcpy(v, body.data() + vertex_bytes + face_bytes + 16 * e, 8);
+    std::memcpy(&value, body.data() + vertex_bytes + face_bytes + 16 * e + 8, 8);
+    const std::pair<int, int> key{v[0], v[1]};
+    EXPECT_LT(previous, key) << "edges in the CSV's ascending order";
+    previous = key;
+    ASSERT_TRUE(by_edge.count(key));
+    EXPECT_EQ(value, by_edge[key]);
+  }
+  // Vertex quality and colour of a vertex: the largest value of its edges.
+  const std::vector<float> quality = partition_vertex_quality(mesh, g, values);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    float q;
+    std::memcpy(&q, body.data() + 31 * v + 27, 4);
+    EXPECT_EQ(q, quality[v]);
+  }
+  // Our reader skips the extra element and gets the mesh back exactly (doubles).
+  const TriangleMesh back = read_mesh(dir + "/pf.ply");
+  EXPECT_EQ(back.faces, mesh.faces);
+  EXPECT_EQ(back.vertices, mesh.vertices);
+}
+
+TEST(Outputs, SegmentationPlyHasALabelPerFace) {
+  const TriangleMesh mesh = make_cube(1);
+  std::vector<int> labels(mesh.num_faces());
+  for (int f = 0; f < mesh.num_faces(); ++f) labels[f] = f / 4;
+  const std::string dir = test::temp_dir("outputs-seg-ply");
+  write_segmentation_ply(dir + "/s.ply", mesh, labels);
+  const std::string file = read_file(dir + "/s.ply");
+  EXPECT_NE(file.find("element face 12\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\n"
+                      "property uchar blue\nproperty int label\nproperty float quality\nend_header\n"),
+            std::string::npos);
+  const std::string body = ply_body(file);
+  const size_t faces_at = mesh.vertices.size() * 24;
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    int32_t label;
+    float quality;
+    std::memcpy(&label, body.data() + faces_at + 24 * f + 16, 4);
+    std::memcpy(&quality, body.data() + faces_at + 24 * f + 20, 4);
+    EXPECT_EQ(label, labels[f]);
+    EXPECT_EQ(quality, static_cast<float>(labels[f]));
+  }
+  EXPECT_EQ(read_mesh(dir + "/s.ply").faces, mesh.faces);
+}
+
+TEST(Outputs, StlAndOffWritersRoundTrip) {
+  const TriangleMesh mesh = make_voxel_creature(1).mesh;
+  const std::string dir = test::temp_dir("outputs-stl");
+  write_mesh(dir + "/m.stl", mesh);
+  const TriangleMesh stl = read_mesh(dir + "/m.stl");
+  ASSERT_EQ(stl.num_faces(), mesh.num_faces());
+  EXPECT_EQ(stl.num_vertices(), mesh.num_vertices());  // welded back
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LT((stl.vertices[stl.faces[f][k]] - mesh.vertices[mesh.faces[f][k]]).norm(), 1e-6);
+    }
+  }
+  write_mesh(dir + "/m.off", mesh);
+  EXPECT_EQ(read_mesh(dir + "/m.off").vertices, mesh.vertices);  // 17 digits: exact
+  EXPECT_THROW(write_mesh(dir + "/m.obj", mesh), FormatError);
+}
+
+TEST(Outputs, AtomicWritesLeaveNoPartialOrTemporaryFile) {
+  const std::string dir = test::temp_dir("outputs-atomic");
+  namespace fs = std::filesystem;
+  auto leftovers = [&] {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string().find(".tmp.") != std::string::npos;
+    return n;
+  };
+  write_file_atomic(dir + "/a.txt", "first");
+  write_file_atomic(dir + "/a.txt", "second");
+  EXPECT_EQ(read_file(dir + "/a.txt"), "second");
+  // Cannot rename onto a folder: IoError, the old content stays, no temporary file is left.
+  fs::create_directories(dir + "/folder/inner");
+  EXPECT_THROW(write_file_atomic(dir + "/folder", "x"), IoError);
+  EXPECT_TRUE(fs::is_directory(dir + "/folder"));
+  EXPECT_THROW(write_seg(dir + "/folder", {0, 1}), IoError);
+  EXPECT_THROW(write_ply(dir + "/folder", make_cube(1)), IoError);
+  EXPECT_EQ(leftovers(), 0);
+  // Threads writing the same file: one complete version wins.
+  std::vector<std::thread> pool;
+  for (int t = 0; t < 4; ++t) {
+    pool.emplace_back([&, t] {
+      for (int i = 0; i < 20; ++i) write_file_atomic(dir + "/same.txt", std::string(10000, static_cast<char>('a' + t)));
+    });
+  }
+  for (auto& th : pool) th.join();
+  const std::string final_text = read_file(dir + "/same.txt");
+  ASSERT_EQ(final_text.size(), 10000u);
+  EXPECT_EQ(final_text, std::string(10000, final_text[0]));
+  EXPECT_EQ(leftovers(), 0);
 }
 
 }  // namespace

@@ -157,7 +157,47 @@ TEST_P(Reproducibility, DifferentSeedsDifferentSamples) {
   EXPECT_NE(a.value, b.value);
 }
 
+// The mechanism is the same for every segmenter: min-cut, the fastest.
+TEST(PartitionFunction, ProgressIsInOrderAndChangesNoBit) {
+  const DualGraph g = build_dual_graph(make_voxel_creature(2).mesh);
+  PartitionOptions o;
+  o.samples = 300;  // more than one sampling batch at 1 thread
+  o.seed = 5;
+  o.threads = 1;
+  const PartitionResult quiet = compute_partition_function(g, mincut_factory(), o);
+  for (int threads : {1, 3}) {
+    std::vector<int> calls;
+    std::vector<double> seconds;
+    o.threads = threads;
+    o.progress = [&](const SamplingProgress& p) {
+      EXPECT_EQ(p.total, 300);
+      calls.push_back(p.done);
+      seconds.push_back(p.seconds);
+    };
+    const PartitionResult reported = compute_partition_function(g, mincut_factory(), o);
+    ASSERT_FALSE(calls.empty());
+    EXPECT_EQ(calls.back(), 300) << threads << " threads";
+    EXPECT_TRUE(std::is_sorted(seconds.begin(), seconds.end()));
+    for (size_t i = 1; i < calls.size(); ++i) ASSERT_LT(calls[i - 1], calls[i]) << "progress goes backwards";
+    if (threads == 1) {
+      EXPECT_EQ(calls.size(), 300u) << "one call per sample on one thread";
+    }
+    EXPECT_EQ(0, std::memcmp(quiet.value.data(), reported.value.data(), quiet.value.size() * sizeof(double)));
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllSegmenters, Reproducibility, ::testing::Values("mincut", "kmeans", "hierarchical"));
+
+TEST(PartitionFunction, ProgressExceptionEndsTheRun) {
+  const DualGraph g = build_dual_graph(make_voxel_creature(2).mesh);
+  PartitionOptions o;
+  o.samples = 50;
+  o.threads = 2;
+  o.progress = [](const SamplingProgress& p) {
+    if (p.done >= 10) throw InterruptedError("stopped by the progress callback");
+  };
+  EXPECT_THROW(compute_partition_function(g, mincut_factory(), o), InterruptedError);
+}
 
 TEST(PartitionFunction, ValuesAreFractionsOfSamples) {
   const DualGraph g = build_dual_graph(make_dumbbell(40, 16));

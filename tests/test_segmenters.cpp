@@ -280,6 +280,31 @@ TEST(PartitionSegmentation, IsReproducibleAcrossThreadCounts) {
   EXPECT_EQ(a.labels, b.labels);
 }
 
+TEST(PartitionSegmentation, ProgressCountsSamplesAndSegmentsAndChangesNothing) {
+  const DualGraph g = build_dual_graph(make_voxel_creature(2).mesh);
+  HierarchicalSegmentationOptions o;
+  o.num_segments = 5;
+  o.sampling.samples = 40;
+  o.sampling.threads = 2;
+  const auto quiet = segment_by_partition_function(g, mincut_factory(), o);
+  std::vector<SegmentationProgress> calls;
+  o.progress = [&](const SegmentationProgress& p) { calls.push_back(p); };
+  const auto reported = segment_by_partition_function(g, mincut_factory(), o);
+  EXPECT_EQ(quiet.labels, reported.labels);
+  ASSERT_FALSE(calls.empty());
+  for (size_t i = 1; i < calls.size(); ++i) {
+    EXPECT_LE(calls[i - 1].samples_done, calls[i].samples_done);
+    EXPECT_LE(calls[i - 1].segments, calls[i].segments);
+  }
+  EXPECT_EQ(calls.back().segments, 5);
+  EXPECT_EQ(calls.back().target_segments, 5);
+  EXPECT_EQ(calls.back().samples_done, 40LL * reported.partition_functions);
+  // one component, K = 5: 1 + 2 (K - 2) partition functions when every split is in two
+  EXPECT_EQ(calls.back().expected_partition_functions, 7);
+  EXPECT_EQ(calls.back().samples_expected, 7 * 40);
+  EXPECT_EQ(reported.partition_functions, 7);
+}
+
 TEST(PartitionSegmentation, AutomaticKFollowsTheCostCurve) {
   std::vector<SplitRecord> splits(4);
   const double delta[4] = {1.0, 2.0, 3.0, 10.0};

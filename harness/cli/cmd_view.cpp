@@ -381,13 +381,11 @@ std::string view_page(const Json& data) {
   return page;
 }
 
-std::string default_view_path(const ViewOptions& o) {
+std::string default_view_path(const ViewOptions& o, const Json& data) {
   std::error_code ec;
   const fs::path results(o.results);
   const fs::path dir = fs::is_directory(results, ec) ? results : results.parent_path();
-  if (fs::is_regular_file(dir / "eval.json", ec)) {
-    return (dir / ("view-" + (o.model > 0 ? std::to_string(o.model) : std::string("first")) + ".html")).string();
-  }
+  if (data.contains("eval_model")) return (dir / ("view-" + std::to_string(data["eval_model"].get<int>()) + ".html")).string();
   return (dir / "view.html").string();
 }
 
@@ -397,6 +395,7 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
   std::vector<std::vector<int>> labels;  // per panel (empty = no segmentation)
   std::optional<ViewMesh> mesh;
   std::string title = o.title;
+  int eval_model = 0;
 
   if (!main.eval_json.empty()) {
     // An eval folder: one model, its segmentations by every method, a human one.
@@ -404,6 +403,7 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
     e.root = main.root;
     e.meta = Json::parse(read_file(main.eval_json));
     e.model = o.model > 0 ? o.model : first_evaluated_model(e.root, e.meta);
+    eval_model = e.model;
     e.psb_root = e.meta.contains("dataset") ? e.meta["dataset"].value("root", "") : "";
     std::error_code ec;
     if (!e.psb_root.empty() && fs::is_directory(e.psb_root, ec)) e.dataset = load_psb(e.psb_root);
@@ -456,7 +456,8 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
       p["meta"] = meta;
       panels.push_back(p);
     }
-    if (panels.empty()) throw IoError(e.root + ": no segmentation of model " + std::to_string(e.model) + " in seg/<label>/");
+    const bool any_method = std::any_of(panels.begin(), panels.end(), [](const Json& p) { return p["kind"] == "eval"; });
+    if (!any_method) throw IoError(e.root + ": no segmentation of model " + std::to_string(e.model) + " in seg/<label>/");
   } else {
     std::string mesh_path = o.mesh, sha;
     const std::optional<RecordedInput> in = recorded_input(main);
@@ -512,6 +513,7 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
   data["format"] = "randcuts-view";
   data["version"] = 1;
   data["title"] = title;
+  if (eval_model > 0) data["eval_model"] = eval_model;
   data["provenance"] = provenance_json(command_line(), registry);
   data["mesh"] = mesh_data(*mesh);
   data["panels"] = panels;
@@ -522,6 +524,7 @@ void add_view_command(CLI::App& app, Registry& registry) {
   struct Args {
     ViewOptions view;
     std::string output, methods;
+    bool json = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -536,11 +539,16 @@ void add_view_command(CLI::App& app, Registry& registry) {
   cmd->add_option("--model", a->view.model, "eval folder: the model id (default: the first evaluated)");
   cmd->add_option("--methods", a->methods, "eval folder: the rows to show, comma-separated (default: all, then Human)");
   cmd->add_option("--title", a->view.title, "page title (default: the mesh's file name)");
+  cmd->add_flag("--json", a->json, "print the page's data (JSON) on stdout instead of writing the page");
   cmd->callback([a, &registry] {
     ViewOptions o = a->view;
     if (!a->methods.empty()) o.methods = split_list(a->methods);
-    const std::string out = a->output.empty() ? default_view_path(o) : a->output;
     const Json data = gather_view_data(o, registry);
+    if (a->json) {
+      std::cout << data.dump() << "\n";
+      return;
+    }
+    const std::string out = a->output.empty() ? default_view_path(o, data) : a->output;
     write_file_atomic(out, view_page(data));
     int cuts = 0;
     for (const Json& p : data["panels"]) cuts += static_cast<int>(p["cuts"].size());

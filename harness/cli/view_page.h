@@ -35,8 +35,8 @@ std::string viewer_template_path();
 // template is missing.
 std::string view_page(const Json& data);
 
-// Default output of `view` for `results`: <folder>/view.html, or
-// <folder>/view-<model>.html for an eval folder.
-std::string default_view_path(const ViewOptions& options);
+// Default output of `view` for `results` and its gathered `data`:
+// <folder>/view.html, or <folder>/view-<model>.html for an eval folder.
+std::string default_view_path(const ViewOptions& options, const Json& data);
 
 }  // namespace randcuts

@@ -328,7 +328,8 @@ const state = {
   cut: 1,
   compare: false,
   main: 0,
-  other: data.panels.length > 1 ? 1 : 0,
+  // Ours against a human segmentation when there is one, else the second result.
+  other: Math.max(data.panels.findIndex((p, i) => i > 0 && p.kind === 'human'), data.panels.length > 1 ? 1 : 0),
   gain: 1,
   threshold: 0.02,
   pfUnderCuts: true,
@@ -361,13 +362,57 @@ function thinnestHorizontal(upv) {
   return a.multiplyScalar(Math.cos(angle)).add(b.multiplyScalar(Math.sin(angle))).normalize();
 }
 
+// Principal axes of the vertices, largest spread first (Jacobi rotations on
+// the 3x3 covariance).
+function principalAxes() {
+  const p = mesh.positions, c = sphere.center;
+  const a = [[0, 0, 0], [0, 0, 0], [0, 0, 0]];
+  const step = Math.max(1, Math.floor(p.length / 3 / 50000));
+  for (let i = 0; i < p.length; i += 3 * step) {
+    const d = [p[i] - c.x, p[i + 1] - c.y, p[i + 2] - c.z];
+    for (let r = 0; r < 3; r++) for (let q = 0; q < 3; q++) a[r][q] += d[r] * d[q];
+  }
+  const v = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+  for (let sweep = 0; sweep < 30; sweep++) {
+    for (const [r, q] of [[0, 1], [0, 2], [1, 2]]) {
+      if (Math.abs(a[r][q]) < 1e-30) continue;
+      const theta = 0.5 * Math.atan2(2 * a[r][q], a[q][q] - a[r][r]);
+      const cs = Math.cos(theta), sn = Math.sin(theta);
+      for (let k = 0; k < 3; k++) {  // A <- A J
+        const x = a[k][r], y = a[k][q];
+        a[k][r] = cs * x - sn * y; a[k][q] = sn * x + cs * y;
+      }
+      for (let k = 0; k < 3; k++) {  // A <- J^T A
+        const x = a[r][k], y = a[q][k];
+        a[r][k] = cs * x - sn * y; a[q][k] = sn * x + cs * y;
+      }
+      for (let k = 0; k < 3; k++) {  // V <- V J
+        const x = v[k][r], y = v[k][q];
+        v[k][r] = cs * x - sn * y; v[k][q] = sn * x + cs * y;
+      }
+    }
+  }
+  return [0, 1, 2].sort((i, j) => a[j][j] - a[i][i]).map((i) => new THREE.Vector3(v[0][i], v[1][i], v[2][i]).normalize());
+}
+
 function resetCamera() {
-  const up = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] }[state.up];
-  camera.up.set(...up);
   const dist = sphere.radius / Math.sin(THREE.MathUtils.degToRad(FOV / 2)) * 1.05;
-  // Side view, turned 20° about the up axis and raised 15°.
-  const upv = new THREE.Vector3(...up);
-  const dir = thinnestHorizontal(upv).applyAxisAngle(upv, THREE.MathUtils.degToRad(20));
+  let upv, dir;
+  if (state.up === 'auto') {
+    // As the report figures (reports/rclib/render.py): the largest spread
+    // across the screen, the second upwards, looking along the smallest.
+    const [, second, third] = principalAxes();
+    upv = second;
+    const k = [upv.x, upv.y, upv.z].map(Math.abs).indexOf(Math.max(...[upv.x, upv.y, upv.z].map(Math.abs)));
+    if ([upv.x, upv.y, upv.z][k] < 0) upv.negate();  // keep the world axis it is closest to pointing up
+    dir = third.clone();
+  } else {
+    upv = new THREE.Vector3(...{ x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] }[state.up]);
+    dir = thinnestHorizontal(upv);
+  }
+  camera.up.copy(upv);
+  // Turned 20° about the up axis and raised 15°.
+  dir.applyAxisAngle(upv, THREE.MathUtils.degToRad(20));
   const side = new THREE.Vector3().crossVectors(dir, upv).normalize();
   dir.applyAxisAngle(side, THREE.MathUtils.degToRad(-15)).normalize();
   camera.near = dist / 100;
