@@ -4,8 +4,13 @@
 # bundling itself runs offline. Without them the build goes on with the
 # viewer disabled (`view` then says how to enable it, its test is skipped).
 set(RANDCUTS_VIEWER_ENABLED OFF PARENT_SCOPE)
+# `npm ci` creates (and removing it deletes) node_modules/ in this folder,
+# which changes the folder's time stamp: the next build then configures
+# again and enables or disables the viewer.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR})
 if(NOT RANDCUTS_BUILD_VIEWER)
   message(STATUS "randcuts viewer: off (RANDCUTS_BUILD_VIEWER=OFF)")
+  file(REMOVE ${RANDCUTS_VIEWER_TEMPLATE})
   return()
 endif()
 find_program(RANDCUTS_NODE NAMES node nodejs)
@@ -13,9 +18,7 @@ set(_modules ${CMAKE_CURRENT_SOURCE_DIR}/node_modules)
 if(NOT RANDCUTS_NODE OR NOT EXISTS ${_modules}/esbuild/package.json OR NOT EXISTS ${_modules}/three/package.json)
   message(STATUS "randcuts viewer: disabled (needs Node.js and `npm ci` in ${CMAKE_CURRENT_SOURCE_DIR}; "
                  "scripts/demo.sh and scripts/test.sh run it)")
-  # `npm ci` creates node_modules/ in this folder, which changes its time
-  # stamp: the next build then configures again and finds it.
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR})
+  file(REMOVE ${RANDCUTS_VIEWER_TEMPLATE})  # a page from an earlier build would be stale
   return()
 endif()
 

@@ -187,6 +187,7 @@ try {
     check(new RegExp(`rank ${rank}\\b`).test(info) && /consistency/.test(info) && /multiplicity/.test(info) && /length/.test(info),
       `cut ${rank}: rank, consistency, multiplicity and length shown`);
     cuts.push({ img, segments });
+    if (rank === 1) await page.screenshot({ path: join(out, 'page-cuts.png') });  // the whole page (docs/gallery/viewer.png)
   }
   // Each later cut against the first (neighbouring ranks can differ only on the hidden side).
   for (let k = 1; k < 3; k++) {
@@ -225,6 +226,7 @@ try {
   const st = await viewer(() => window.randcutsViewer.state());
   check(st.compare && st.panels === 2, `compare mode with ${st.panels} panels`);
   const cmp = await shot('compare');
+  await page.screenshot({ path: join(out, 'page-compare.png') });
   const half = Math.floor(cmp.width / 2);
   const left = stats(cmp, 0, half), right = stats(cmp, half, cmp.width);
   check(left.mesh > 0.05 && right.mesh > 0.05, `both halves show the mesh (${(100 * left.mesh).toFixed(1)}%, ${(100 * right.mesh).toFixed(1)}%)`);
