@@ -17,6 +17,8 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <bit>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
