@@ -40,5 +40,6 @@ void add_transform_command(CLI::App& app, Registry& registry);
 void add_eval_command(CLI::App& app, Registry& registry);
 void add_experiment_command(CLI::App& app, Registry& registry);
 void add_submit_command(CLI::App& app, Registry& registry);  // eval/experiment as Slurm array jobs
+void add_view_command(CLI::App& app, Registry& registry);
 
 }  // namespace randcuts

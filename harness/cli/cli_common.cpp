@@ -6,6 +6,7 @@
 #include "algorithms/progress.h"
 
 #include <charconv>
+#include <algorithm>
 #include <iostream>
 
 namespace randcuts {
@@ -143,6 +144,26 @@ ShardArg parse_shard(const std::string& text) {
     throw InvalidArgumentError("--shard must be i/n with 1 <= i <= n, not '" + text + "'");
   }
   return shard;
+}
+
+void add_quiet_option(CLI::App& cmd, bool& quiet) {
+  cmd.add_flag("-q,--quiet", quiet, "no progress lines on stderr");
+}
+
+SamplingProgressCallback sampling_progress(ProgressMeter& meter, const std::string& what) {
+  return [&meter, what](const SamplingProgress& p) {
+    meter.update(what + ": " + progress_text(p.done, p.total, p.seconds, "samples"), p.done == p.total);
+  };
+}
+
+SegmentationProgressCallback segmentation_progress(ProgressMeter& meter, const std::string& what) {
+  return [&meter, what](const SegmentationProgress& p) {
+    const int pfs_expected = std::max(p.expected_partition_functions, p.partition_functions);
+    const long long samples_expected = std::max(p.samples_expected, p.samples_done);
+    meter.update(what + ": " + std::to_string(p.segments) + "/" + std::to_string(p.target_segments) + " segments, " +
+                 std::to_string(p.partition_functions) + "/~" + std::to_string(pfs_expected) +
+                 " partition functions, " + progress_text(p.samples_done, samples_expected, p.seconds, "samples"));
+  };
 }
 
 void print_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {

@@ -16,7 +16,7 @@ void add_eval_command(CLI::App& app, Registry& registry) {
     std::string psb, out, label, counts = "by-model", models, references = "human,none,every", shard = "1/1", seg_dir;
     std::vector<std::string> merge;
     int limit = 0, jobs = 0;
-    bool references_only = false;
+    bool references_only = false, quiet = false;
     MethodArgs method;
     SamplingArgs sampling;
     SegmentationArgs segmentation;
@@ -47,11 +47,13 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   cmd->add_option("--seg-dir", a->seg_dir,
                   "score segmentations made by another program: DIR/<id>.seg per model (needs --label); missing or "
                   "malformed files are listed and the others scored (exit 1 if any)");
+  add_quiet_option(*cmd, a->quiet);
   auto* method_option = cmd->get_option("--method");
   cmd->callback([a, &registry, method_option] {
     if (!a->seg_dir.empty() && method_option->count() > 0) throw InvalidArgumentError("give either -m/--method or --seg-dir");
     BenchmarkRunOptions o;
     o.seg_dir = a->seg_dir;
+    o.quiet = a->quiet;
     o.psb = a->psb;
     o.out = a->out;
     o.method = a->method.resolve(registry);

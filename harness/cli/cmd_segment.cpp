@@ -57,6 +57,7 @@ struct SegmentArgs {
     MethodArgs method;
     SamplingArgs sampling;
     SegmentationArgs segmentation;
+    bool quiet = false;
 };
 
 // `segment --edge-function F.csv`: the fixed-function driver (algorithms/edge_function_segmentation.h).
@@ -114,8 +115,9 @@ void add_segment_command(CLI::App& app, Registry& registry) {
   add_segmentation_options(*cmd, a->segmentation);
   add_graph_options(*cmd, a->graph);
   cmd->add_option("-o,--output", a->seg, "segmentation (.seg: one label per input face, 0..K-1)")->required();
-  cmd->add_option("--ply", a->ply, "PLY with one colour per segment");
+  cmd->add_option("--ply", a->ply, "also write a PLY with a label and a colour per face");
   add_meta_option(*cmd, a->meta);
+  add_quiet_option(*cmd, a->quiet);
   auto* method_option = cmd->get_option("--method");
   cmd->add_option("--edge-function", a->edge_function,
                   "segment a given per-edge function (CSV v0,v1,value, one row per interior edge) instead of sampling: "
@@ -130,18 +132,19 @@ void add_segment_command(CLI::App& app, Registry& registry) {
     }
     const OptionValues values = a->method.resolve(registry);
     const PartitionOptions sampling = a->sampling.options();
-    const SegmentPipelineOptions options = a->segmentation.options(sampling, a->graph.options());
+    SegmentPipelineOptions options = a->segmentation.options(sampling, a->graph.options());
     const LoadedMesh m = load_mesh(a->mesh, a->graph.options());
+    ProgressMeter meter(!a->quiet);
+    options.progress = segmentation_progress(meter, "segment");
     const SegmentPipelineResult r = segment_mesh(m.mesh, m.graph, registry, values, options, &interrupt_flag());
+    meter.finish();
     std::vector<std::pair<std::string, std::string>> outputs;
     ensure_parent_directory(a->seg);
     write_seg(a->seg, r.face_labels);
     outputs.emplace_back("segmentation", a->seg);
     if (!a->ply.empty()) {
-      ensure_parent_directory(a->ply);
-      const FaceColors colors = segmentation_face_colors(r.face_labels);
-      write_ply(a->ply, m.mesh, nullptr, &colors);
-      outputs.emplace_back("coloured segmentation", a->ply);
+      write_segmentation_ply(a->ply, m.mesh, r.face_labels);
+      outputs.emplace_back("segmentation (PLY)", a->ply);
     }
     if (!meta_path.empty()) {
       Json j = provenance_json(command_line(), registry);

@@ -215,7 +215,7 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
     result.missing = merge_shard_results(out, opt.merge, models, wanted, label, config_hash);
   } else {
     const int jobs = std::min(resolve_threads(opt.jobs), std::max(total, 1));
-    ProgressLog progress(total);
+    ProgressLog progress(total, !opt.quiet);
     std::cerr << "eval: " << total << " models" << shard << ", rows: " << (opt.references_only ? "" : label + " ")
               << (reference_names.empty() ? "no references" : reference_names) << ", " << jobs << " jobs -> "
               << out.string() << "\n";

@@ -41,6 +41,7 @@ struct BenchmarkRunOptions {
   // is missing or malformed is listed in `problems`, not fatal to the rest; a
   // result is reused only while its file's SHA-256 is unchanged.
   std::string seg_dir;
+  bool quiet = false;              // no progress line per model on stderr
   std::vector<std::string> command_line;  // for provenance
 };
 
