@@ -24,9 +24,12 @@ void check_function(const DualGraph& graph, const std::vector<double>& f) {
   }
 }
 
-DualGraph with_function_costs(const DualGraph& graph, const std::vector<double>& f) {
+DualGraph with_function_costs(const DualGraph& graph, const std::vector<double>& f, EdgeFunctionCutCost cost) {
   DualGraph g = graph;
-  for (int a = 0; a < g.num_arcs(); ++a) g.cut_cost[a] = g.edge_length[a] * std::max(1.0 - f[a], 1e-12);
+  for (int a = 0; a < g.num_arcs(); ++a) {
+    const double base = cost == EdgeFunctionCutCost::Length ? g.edge_length[a] : graph.cut_cost[a];
+    g.cut_cost[a] = base * std::max(1.0 - f[a], 1e-12);
+  }
   return g;
 }
 
@@ -45,9 +48,20 @@ int label_count(const std::vector<int>& labels) {
 
 }  // namespace
 
-std::vector<int> greedy_edge_function_labels(const DualGraph& graph, const std::vector<double>& f, int k) {
+EdgeFunctionCutCost parse_edge_function_cut_cost(const std::string& name) {
+  if (name == "length") return EdgeFunctionCutCost::Length;
+  if (name == "concavity") return EdgeFunctionCutCost::Concavity;
+  throw InvalidArgumentError("unknown edge-function cut cost '" + name + "' (length or concavity)");
+}
+
+std::string to_string(EdgeFunctionCutCost cost) {
+  return cost == EdgeFunctionCutCost::Length ? "length" : "concavity";
+}
+
+std::vector<int> greedy_edge_function_labels(const DualGraph& graph, const std::vector<double>& f, int k,
+                                             EdgeFunctionCutCost cost) {
   check_function(graph, f);
-  return greedy_labels(with_function_costs(graph, f), k);
+  return greedy_labels(with_function_costs(graph, f, cost), k);
 }
 
 EdgeFunctionSegmentationResult segment_edge_function(const DualGraph& graph, const std::vector<double>& f,
@@ -55,7 +69,7 @@ EdgeFunctionSegmentationResult segment_edge_function(const DualGraph& graph, con
   check_function(graph, f);
   if (options.num_segments < 0) throw InvalidArgumentError("the number of segments must be >= 0 (0 = automatic)");
   if (options.max_segments < 1) throw InvalidArgumentError("max_segments must be >= 1");
-  const DualGraph g = with_function_costs(graph, f);
+  const DualGraph g = with_function_costs(graph, f, options.cut_cost);
   EdgeFunctionSegmentationResult r;
   r.automatic = options.num_segments == 0;
   if (!r.automatic) {
@@ -97,9 +111,9 @@ EdgeFunctionSegmentationResult segment_edge_function(const DualGraph& graph, con
 }
 
 std::vector<ConsistentCut> edge_function_cuts(const DualGraph& graph, const std::vector<double>& f, int top,
-                                              int max_segments) {
+                                              int max_segments, EdgeFunctionCutCost cost) {
   check_function(graph, f);
-  const DualGraph g = with_function_costs(graph, f);
+  const DualGraph g = with_function_costs(graph, f, cost);
   std::map<std::vector<int>, ConsistentCut> found;
   for (int k = 2; k <= max_segments; ++k) {
     const std::vector<int> labels = greedy_labels(g, k);

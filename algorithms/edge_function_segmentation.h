@@ -4,18 +4,28 @@
 // function inside each segment, which a fixed function cannot do, so this
 // driver is the deterministic counterpart used for the concavity baseline:
 // greedy area-normalized-cut clustering (§5.2 with r = 0) whose cut cost is
-// edge length × (1 − f), merged until K segments remain.
+// the function times the edge's length (1 − f) × length, or times the paper's
+// cut cost (1 − f) × length × w(θ), merged until K segments remain.
 #pragma once
 
 #include "algorithms/dual_graph.h"
 #include "algorithms/partition_function.h"
 #include "algorithms/segmentation.h"
 
+#include <string>
 #include <vector>
 
 namespace randcuts {
 
+enum class EdgeFunctionCutCost {
+  Length,     // length × (1 − f): the function alone decides (the concavity baseline's driver)
+  Concavity,  // length × w(θ) × (1 − f): the paper's cut cost, lowered where f is high
+};
+EdgeFunctionCutCost parse_edge_function_cut_cost(const std::string& name);
+std::string to_string(EdgeFunctionCutCost cost);
+
 struct EdgeFunctionSegmentationOptions {
+  EdgeFunctionCutCost cut_cost = EdgeFunctionCutCost::Concavity;
   int num_segments = 0;   // K; 0 = automatic
   int max_segments = 20;  // bound for automatic K
   AutoStopRule auto_rule; // applied to the greedy hierarchy read top-down
@@ -35,7 +45,8 @@ EdgeFunctionSegmentationResult segment_edge_function(const DualGraph& graph, con
                                                      const EdgeFunctionSegmentationOptions& options);
 
 // Greedy clustering to exactly `k` segments (or the number of components, if larger).
-std::vector<int> greedy_edge_function_labels(const DualGraph& graph, const std::vector<double>& f, int k);
+std::vector<int> greedy_edge_function_labels(const DualGraph& graph, const std::vector<double>& f, int k,
+                                             EdgeFunctionCutCost cost = EdgeFunctionCutCost::Length);
 
 // Candidate cuts of a fixed function: the boundary of every segment (against
 // the rest of the mesh) in the greedy hierarchy at K = 2 .. max_segments,
@@ -45,6 +56,7 @@ std::vector<int> greedy_edge_function_labels(const DualGraph& graph, const std::
 // the hierarchy's J at that level and `num_segments` = 2. The first `top`
 // (all if top <= 0).
 std::vector<ConsistentCut> edge_function_cuts(const DualGraph& graph, const std::vector<double>& f, int top,
-                                              int max_segments = 20);
+                                              int max_segments = 20,
+                                              EdgeFunctionCutCost cost = EdgeFunctionCutCost::Concavity);
 
 }  // namespace randcuts

@@ -91,7 +91,7 @@ void rank_fixed_function(const PartitionArgs& a, const PartitionOutputs& paths, 
   std::vector<std::pair<std::string, std::string>> outputs;
   const Json source = {{"path", a.edge_function}, {"sha256", sha256_file(a.edge_function)}};
   const std::string candidates =
-      "boundaries of the segments of the greedy area-normalized-cut hierarchy (cut cost length x (1 - value)) at "
+      "boundaries of the segments of the greedy area-normalized-cut hierarchy (cut cost length x w(theta) x (1 - value)) at "
       "K = 2..20; multiplicity = levels containing the cut, first_sample = the first such K";
   Json doc = provenance_json(command_line(), registry);
   doc["input"] = {{"path", m.path}, {"sha256", m.sha256}};

@@ -51,7 +51,7 @@ SegmentPipelineOptions SegmentationArgs::options(const PartitionOptions& samplin
 
 namespace {
 struct SegmentArgs {
-    std::string mesh, seg, ply, edge_function;
+    std::string mesh, seg, ply, edge_function, edge_cut_cost = "concavity";
     MetaArgs meta;
     GraphArgs graph;
     MethodArgs method;
@@ -67,6 +67,7 @@ void segment_fixed_function(const SegmentArgs& a, const Registry& registry, cons
   const LoadedMesh m = load_mesh(a.mesh, a.graph.options());
   const std::vector<double> f = read_partition_csv(a.edge_function, m.graph, MissingEdges::Error);
   EdgeFunctionSegmentationOptions o;
+  o.cut_cost = parse_edge_function_cut_cost(a.edge_cut_cost);
   o.num_segments = pipeline.num_segments;
   o.max_segments = pipeline.max_segments;
   o.auto_rule = pipeline.auto_rule;
@@ -89,7 +90,9 @@ void segment_fixed_function(const SegmentArgs& a, const Registry& registry, cons
     j["command"] = "segment";
     j["input"] = mesh_json(m);
     j["edge_function"] = {{"path", a.edge_function}, {"sha256", sha256_file(a.edge_function)}};
-    j["segmentation"] = {{"driver", "greedy area-normalized cut, cut cost = edge length x (1 - value), full resolution"},
+    j["segmentation"] = {{"driver", "greedy area-normalized cut on a fixed edge function, full resolution"},
+                         {"cut_cost", o.cut_cost == EdgeFunctionCutCost::Length ? "length x (1 - value)"
+                                                                               : "length x w(theta) x (1 - value)"},
                          {"requested_segments", o.num_segments == 0 ? Json("auto") : Json(o.num_segments)},
                          {"max_segments", o.max_segments},
                          {"auto_rule", {{"cost_growth", o.auto_rule.cost_growth}}},
@@ -121,7 +124,11 @@ void add_segment_command(CLI::App& app, Registry& registry) {
   auto* method_option = cmd->get_option("--method");
   cmd->add_option("--edge-function", a->edge_function,
                   "segment a given per-edge function (CSV v0,v1,value, one row per interior edge) instead of sampling: "
-                  "greedy area-normalized-cut clustering with cut cost length x (1 - value), at full resolution");
+                  "greedy area-normalized-cut clustering with cut cost (1 - value) x the --edge-cut-cost, at full "
+                  "resolution");
+  cmd->add_option("--edge-cut-cost", a->edge_cut_cost,
+                  "with --edge-function: concavity (length x w(theta), the paper's cut cost) or length")
+      ->capture_default_str();
   cmd->callback([a, &registry, method_option] {
     const auto t0 = Clock::now();
     const std::string meta_path = a->meta.path();

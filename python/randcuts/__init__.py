@@ -220,11 +220,14 @@ def segment(mesh, k="auto", method="mincut", samples=400, seed=1, threads=0, wei
     return (labels, info) if return_info else labels
 
 
-def segment_edge_function(mesh, values, k="auto", edges=None, max_segments=20, auto_growth=24.0, alpha=10.0):
+def segment_edge_function(mesh, values, k="auto", edges=None, max_segments=20, auto_growth=24.0,
+                          cut_cost="concavity", alpha=10.0):
     """Segments of an outside edge function (values in [0, 1], higher = more
     likely a boundary), as `randcuts segment --edge-function` does: greedy
-    area-normalized-cut clustering with cut costs length * (1 - value) at full
-    resolution (algorithms/edge_function_segmentation.h); k="auto" reads the
+    area-normalized-cut clustering with cut costs (1 - value) times the edge's
+    length * w(theta) (cut_cost="concavity", the paper's cut cost) or its length
+    (cut_cost="length"), at full resolution
+    (algorithms/edge_function_segmentation.h); k="auto" reads the
     greedy hierarchy top-down with the cut-cost growth rule. `values` are in
     edge order (as partition_function returns them) unless `edges` (E, 2)
     gives the vertex pair of each value. Returns (m,) int32 per-face labels."""
@@ -232,7 +235,7 @@ def segment_edge_function(mesh, values, k="auto", edges=None, max_segments=20, a
     if edges is not None:
         values = _align_to_edge_order(m, edges, values, alpha)
     return _randcuts._segment_edge_function(m, values, _k_value(k), int(max_segments), float(auto_growth),
-                                            float(alpha))
+                                            str(cut_cost), float(alpha))
 
 
 def _align_to_edge_order(mesh, edges, values, alpha):

@@ -247,7 +247,8 @@ void bind_sampling(py::module_& m) {
         py::arg("auto_growth"), py::arg("alpha"), py::arg("progress"));
   m.def(
       "_segment_edge_function",
-      [](MeshHandle& mesh, const py::object& values, int k, int max_segments, double auto_growth, double alpha) {
+      [](MeshHandle& mesh, const py::object& values, int k, int max_segments, double auto_growth,
+         const std::string& cut_cost, double alpha) {
         if (k < 0) throw InvalidArgumentError("k must be a positive integer or 'auto'");
         const auto g = mesh.graph(alpha);
         const std::vector<double> f = from_edge_order(*g, values, "values");
@@ -255,6 +256,7 @@ void bind_sampling(py::module_& m) {
         o.num_segments = k;
         o.max_segments = max_segments;
         o.auto_rule.cost_growth = auto_growth;
+        o.cut_cost = parse_edge_function_cut_cost(cut_cost);
         std::vector<int> labels;
         {
           py::gil_scoped_release release;
@@ -263,7 +265,7 @@ void bind_sampling(py::module_& m) {
         return owned_array(std::move(labels));
       },
       py::arg("mesh"), py::arg("values"), py::arg("k"), py::arg("max_segments"), py::arg("auto_growth"),
-      py::arg("alpha"));
+      py::arg("cut_cost"), py::arg("alpha"));
   m.def(
       "_face_field",
       [](MeshHandle& mesh, const std::string& method, const std::map<std::string, std::string>& overrides,

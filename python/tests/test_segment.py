@@ -29,7 +29,7 @@ def test_direct_segmentation_methods_and_decimation(small_mesh_path, elephant, t
     assert np.array_equal(labels, randcuts.read_seg(str(seg)))
     # The concavity baseline's segmentation is the edge-function driver on its own edge function.
     f = randcuts.partition_function(small_mesh_path, method="concavity").values
-    assert np.array_equal(randcuts.segment_edge_function(small_mesh_path, f, 5), labels)
+    assert np.array_equal(randcuts.segment_edge_function(small_mesh_path, f, 5, cut_cost="length"), labels)
     _, info = randcuts.segment(elephant, k=3, samples=10, max_faces=2000, return_info=True)
     assert info.decimated and info.working_faces <= 2000
 
