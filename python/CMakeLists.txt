@@ -75,8 +75,14 @@ if(RANDCUTS_BUILD_TESTS)
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/tests
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
+  # Under the sanitizers the (uninstrumented) interpreter preloads their
+  # runtime; its own allocations are not leak-checked.
+  set(RANDCUTS_PYTHON_TEST_ENV "")
+  if(RANDCUTS_SANITIZE)
+    set(RANDCUTS_PYTHON_TEST_ENV LD_PRELOAD=${RANDCUTS_SANITIZER_PRELOAD} ASAN_OPTIONS=detect_leaks=0)
+  endif()
   add_test(NAME python.pytest
-    COMMAND ${CMAKE_COMMAND} -E env
+    COMMAND ${CMAKE_COMMAND} -E env ${RANDCUTS_PYTHON_TEST_ENV}
             PYTHONPATH=${PROJECT_BINARY_DIR}/python
             RANDCUTS_CLI=$<TARGET_FILE:randcuts>
             RANDCUTS_TEST_PLUGIN=$<TARGET_FILE:randcuts_test_plugin>
@@ -88,13 +94,13 @@ if(RANDCUTS_BUILD_TESTS)
   # The documented example (docs/python_example.py), on the embedded mesh and
   # on a benchmark model (skipped, exit 77, without the benchmark data).
   add_test(NAME python.example
-    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+    COMMAND ${CMAKE_COMMAND} -E env ${RANDCUTS_PYTHON_TEST_ENV} PYTHONPATH=${PROJECT_BINARY_DIR}/python
             ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/python_example.py
             --mesh ${PROJECT_SOURCE_DIR}/datasets/meshes/elephant.off --samples 100
             --out ${PROJECT_BINARY_DIR}/python-example/elephant
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME python.example_psb
-    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+    COMMAND ${CMAKE_COMMAND} -E env ${RANDCUTS_PYTHON_TEST_ENV} PYTHONPATH=${PROJECT_BINARY_DIR}/python
             ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/python_example.py
             --samples 200 --out ${PROJECT_BINARY_DIR}/python-example/psb
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 #include "algorithms/provenance.h"
 #include "datasets/psb.h"
 #include "harness/evaluation/model_result.h"
+#include "harness/experiments/settings.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
@@ -35,6 +36,8 @@ std::string outcome(const std::string& target, const std::string& path) {
       parse_seg(content, path);
     } else if (target == "fuzz_result_json") {
       parse_model_result(content, path);
+    } else if (target == "fuzz_settings_json") {
+      parse_settings(content, path, builtin_registry());
     } else {
       return "no replay for target " + target;
     }

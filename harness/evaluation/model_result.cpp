@@ -9,7 +9,31 @@ namespace randcuts {
 
 namespace {
 Json number_or_null(double x) { return std::isnan(x) ? Json(nullptr) : Json(x); }
-double number_or_nan(const Json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
+
+// Typed reads that refuse what a conversion would turn into undefined
+// behaviour (a float too large for an int, a string for a number).
+double number(const Json& j, const char* key) {
+  const Json& v = j.at(key);
+  if (!v.is_number()) throw FormatError(std::string("field '") + key + "' is not a number");
+  return v.get<double>();
+}
+double number_or_nan(const Json& j, const char* key) {
+  return j.at(key).is_null() ? std::numeric_limits<double>::quiet_NaN() : number(j, key);
+}
+int integer(const Json& j, const char* key) {
+  const Json& v = j.at(key);
+  if (!v.is_number_integer()) throw FormatError(std::string("field '") + key + "' is not an integer");
+  const long long x = v.get<long long>();
+  if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max()) {
+    throw FormatError(std::string("field '") + key + "' is out of range");
+  }
+  return static_cast<int>(x);
+}
+std::string text(const Json& j, const char* key) {
+  const Json& v = j.at(key);
+  if (!v.is_string()) throw FormatError(std::string("field '") + key + "' is not a string");
+  return v.get<std::string>();
+}
 }  // namespace
 
 Json metrics_to_json(const SegmentationMetrics& m) {
@@ -26,15 +50,15 @@ Json metrics_to_json(const SegmentationMetrics& m) {
 
 SegmentationMetrics metrics_from_json(const Json& j) {
   SegmentationMetrics m;
-  m.cut_discrepancy = number_or_nan(j.at("cut_discrepancy"));
-  m.hamming = j.at("hamming");
-  m.hamming_rm = j.at("hamming_rm");
-  m.hamming_rf = j.at("hamming_rf");
-  m.rand_index = j.at("rand_index");
-  m.gce = j.at("gce");
-  m.lce = j.at("lce");
-  m.gce_area = j.at("gce_area");
-  m.lce_area = j.at("lce_area");
+  m.cut_discrepancy = number_or_nan(j, "cut_discrepancy");
+  m.hamming = number(j, "hamming");
+  m.hamming_rm = number(j, "hamming_rm");
+  m.hamming_rf = number(j, "hamming_rf");
+  m.rand_index = number(j, "rand_index");
+  m.gce = number(j, "gce");
+  m.lce = number(j, "lce");
+  m.gce_area = number(j, "gce_area");
+  m.lce_area = number(j, "lce_area");
   return m;
 }
 
@@ -54,16 +78,17 @@ Json model_result_json(const ModelResult& r) {
 
 ModelResult model_result_from_json(const Json& j) {
   ModelResult r;
-  r.id = j.at("id");
-  r.category = j.at("category");
-  r.method = j.at("method");
-  r.faces = j.at("faces");
-  r.target_segments = j.at("target_segments");
-  r.segments = j.at("segments");
-  r.human_segmentations = j.at("human_segmentations");
-  r.human_mean_segments = j.at("human_mean_segments");
+  r.id = integer(j, "id");
+  r.category = text(j, "category");
+  r.method = text(j, "method");
+  r.faces = integer(j, "faces");
+  r.target_segments = integer(j, "target_segments");
+  r.segments = integer(j, "segments");
+  r.human_segmentations = integer(j, "human_segmentations");
+  r.human_mean_segments = number(j, "human_mean_segments");
+  if (!j.at("metrics").is_object()) throw FormatError("field 'metrics' is not an object");
   r.metrics = metrics_from_json(j.at("metrics"));
-  r.seconds = j.at("seconds");
+  r.seconds = number(j, "seconds");
   if (j.contains("details")) r.details = j.at("details");
   return r;
 }
@@ -74,6 +99,8 @@ ModelResult parse_model_result(std::string_view text, const std::string& path) {
     if (!j.is_object()) throw FormatError(path + ": not a JSON object");
     return model_result_from_json(j);
   } catch (const Json::exception& e) {
+    throw FormatError(path + ": not a result file of this program (" + std::string(e.what()) + ")");
+  } catch (const FormatError& e) {
     throw FormatError(path + ": not a result file of this program (" + std::string(e.what()) + ")");
   }
 }

@@ -42,6 +42,8 @@ std::vector<MethodSetting> parse_settings(std::string_view text, const std::stri
   } catch (const Json::parse_error& e) {
     throw FormatError(path + ": not valid JSON at " + position(text, e.byte > 0 ? e.byte - 1 : 0) +
                       " (settings files are a JSON array of {\"label\", \"method\", \"options\"} objects)");
+  } catch (const Json::exception& e) {  // e.g. a number too large for a double
+    throw FormatError(path + ": not valid JSON (" + std::string(e.what()) + ")");
   }
   if (!doc.is_array()) throw FormatError(path + ": expected a JSON array of settings, found a " + doc.type_name());
   if (doc.empty()) throw FormatError(path + ": the file lists no settings");
