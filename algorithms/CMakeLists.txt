@@ -1,5 +1,6 @@
 add_library(randcuts_algorithms OBJECT
   bk_max_flow.cpp
+  deformation.cpp
   dual_graph.cpp
   hierarchical_segmenter.cpp
   kmeans_segmenter.cpp
@@ -17,6 +18,7 @@ add_library(randcuts_algorithms OBJECT
   plugin.cpp
   progress.cpp
   provenance.cpp
+  registration.cpp
   registry.cpp
   resources.cpp
   segmentation.cpp
@@ -32,5 +34,11 @@ target_link_libraries(randcuts_algorithms PUBLIC Eigen3::Eigen Boost::headers Th
 
 # Adapters to OpenMesh (decimation) and CGAL (closest-point queries): the only
 # files that see those libraries (CGAL also adds -frounding-math to its users).
-add_library(randcuts_adapters OBJECT decimation.cpp surface_transfer.cpp)
+add_library(randcuts_adapters OBJECT decimation.cpp surface_transfer.cpp arap_deformation.cpp)
 target_link_libraries(randcuts_adapters PUBLIC randcuts_algorithms PRIVATE OpenMeshCore OpenMeshTools CGAL::CGAL)
+
+# Registration's k-d tree: nanoflann (header-only, Debian libnanoflann-dev).
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+target_include_directories(randcuts_algorithms PRIVATE ${NANOFLANN_INCLUDE_DIR})
+# CGAL's ARAP deformation uses Eigen's sparse solvers when told Eigen is there.
+set_source_files_properties(arap_deformation.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)

@@ -1,2 +1,2 @@
-add_library(randcuts_datasets OBJECT synthetic_shapes.cpp psb.cpp)
+add_library(randcuts_datasets OBJECT synthetic_shapes.cpp psb.cpp handles_file.cpp)
 target_link_libraries(randcuts_datasets PUBLIC randcuts_algorithms)

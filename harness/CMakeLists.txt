@@ -11,6 +11,7 @@ add_library(randcuts_harness SHARED
   cli/cli.cpp
   cli/cli_common.cpp
   cli/cmd_compare.cpp
+  cli/cmd_deform.cpp
   cli/cmd_eval.cpp
   cli/cmd_experiment.cpp
   cli/cmd_field.cpp
@@ -18,6 +19,7 @@ add_library(randcuts_harness SHARED
   cli/cmd_info.cpp
   cli/cmd_list.cpp
   cli/cmd_partition.cpp
+  cli/cmd_register.cpp
   cli/cmd_run.cpp
   cli/cmd_segment.cpp
   cli/cmd_transform.cpp
@@ -26,11 +28,13 @@ add_library(randcuts_harness SHARED
   evaluation/reports_bridge.cpp
   experiments/common.cpp
   experiments/convergence.cpp
+  experiments/deformation.cpp
   experiments/experiments.cpp
   experiments/intra_class.cpp
   experiments/noise.cpp
   experiments/pose.cpp
   experiments/randomization.cpp
+  experiments/registration.cpp
   experiments/tessellation.cpp
   experiments/timing.cpp
 )

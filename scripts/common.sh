@@ -14,6 +14,7 @@ RANDCUTS_PACKAGES=(
   libspectra-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
+  libnanoflann-dev
 )
 
 log() { printf '[randcuts] %s\n' "$*" >&2; }

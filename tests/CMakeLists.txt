@@ -20,6 +20,8 @@ set(RANDCUTS_TESTS
   test_eval
   test_baselines
   test_experiments
+  test_registration
+  test_deformation
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -81,6 +81,8 @@ int run_cli(int argc, char** argv, Registry& registry) {
     add_transform_command(app, registry);
     add_eval_command(app, registry);
     add_experiment_command(app, registry);
+    add_register_command(app, registry);
+    add_deform_command(app, registry);
     // Accepted (and documented) everywhere; already loaded above.
     std::vector<std::string> ignored;
     const std::string plugin_help =

@@ -39,5 +39,7 @@ void add_field_command(CLI::App& app, Registry& registry);
 void add_transform_command(CLI::App& app, Registry& registry);
 void add_eval_command(CLI::App& app, Registry& registry);
 void add_experiment_command(CLI::App& app, Registry& registry);
+void add_register_command(CLI::App& app, Registry& registry);
+void add_deform_command(CLI::App& app, Registry& registry);
 
 }  // namespace randcuts

@@ -27,12 +27,15 @@ Experiment tessellation_experiment();
 Experiment pose_experiment();
 Experiment intra_class_experiment();
 Experiment randomization_experiment();
+Experiment registration_experiment();
+Experiment deformation_experiment();
 
 const std::vector<Experiment>& experiments() {
   static const std::vector<Experiment> list = {convergence_experiment(), timing_experiment(),
                                                noise_experiment(),       tessellation_experiment(),
                                                pose_experiment(),        intra_class_experiment(),
-                                               randomization_experiment()};
+                                               randomization_experiment(), registration_experiment(),
+                                               deformation_experiment()};
   return list;
 }
 

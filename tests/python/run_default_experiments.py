@@ -16,7 +16,8 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CLI = os.environ.get("RANDCUTS_CLI", os.path.join(ROOT, "build", "bin", "randcuts"))
-NEEDS_PSB = {"intra-class"}
+NEEDS_PSB = {"intra-class", "deformation"}
+NEEDS_POSES = {"registration"}
 
 
 def have_psb():
@@ -32,9 +33,13 @@ def have_poses():
 def main():
     out = sys.argv[1]
     failures = []
-    for name in ("convergence", "timing", "noise", "tessellation", "pose", "intra-class", "randomization"):
+    for name in ("convergence", "timing", "noise", "tessellation", "pose", "intra-class", "randomization",
+                 "registration", "deformation"):
         if name in NEEDS_PSB and not have_psb():
             print(f"SKIP {name}: benchmark data not found (set RANDCUTS_DATA_DIR)")
+            continue
+        if name in NEEDS_POSES and not have_poses():
+            print(f"SKIP {name}: pose sets not found (set RANDCUTS_DATA_DIR)")
             continue
         if name == "pose" and not (have_psb() or have_poses()):
             print(f"SKIP {name}: pose sets and benchmark not found (set RANDCUTS_DATA_DIR)")
