@@ -49,6 +49,7 @@ target_link_libraries(randcuts PRIVATE randcuts_harness)
 if(RANDCUTS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(randcuts_benchmarks
+    benchmarks/bench_applications.cpp
     benchmarks/bench_baselines.cpp
     benchmarks/bench_dual_graph.cpp
     benchmarks/bench_segmenters.cpp

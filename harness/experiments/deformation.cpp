@@ -17,7 +17,9 @@ namespace randcuts {
 
 namespace {
 
-constexpr double kHighPf = 0.5;  // "near a high partition-function edge": p' >= half the largest p' in the region
+constexpr double kHighPf = 0.5;
+constexpr int kWorkingFaces = 4000;   // meshes with more faces are decimated first
+constexpr double kStrongAlpha = 0.05;  // a stiffer contrast than the paper's: w from 1 down to 1/21  // "near a high partition-function edge": p' >= half the largest p' in the region
 
 struct BendingShare {
   double share = 0;      // of the region's total bending on high-p' edges
@@ -57,6 +59,7 @@ Experiment deformation_experiment() {
   e.plan = [](const ExperimentOptions& o) {
     ExperimentPlan plan;
     const int samples = o.full ? 400 : 200;
+    const int working_faces = kWorkingFaces;
     const std::vector<double> angles = {30, 60, 90};
     const std::vector<MethodSetting> methods = method_settings(o, {"mincut"});
     if (methods.size() != 1) throw InvalidArgumentError("deformation: give one partition-function method (--methods)");
@@ -64,8 +67,10 @@ Experiment deformation_experiment() {
     const LimbHandleOptions limb_options;
     const StiffnessOptions stiffness;
     plan.settings = {{"angles_degrees", angles},
+                     {"working_faces", working_faces},
                      {"partition_function", {{"method", pf_method.method}, {"samples", samples}}},
-                     {"segmentation", "the first human segmentation of each model (N_0.seg)"},
+                     {"segmentation", "the first human segmentation of each model (N_0.seg), carried to the working mesh by "
+                                      "closest face"},
                      {"limb", "chain of segments from the leaf segment furthest from the mesh centroid to the trunk; "
                               "handle = its vertices beyond " +
                                   format_double(limb_options.handle_fraction) + " x its length from the joint; region = "
@@ -76,6 +81,8 @@ Experiment deformation_experiment() {
                      {"methods", {{"uniform", "linear rotation-invariant frames, w = 1"},
                                   {"pf", "the same, w = alpha / (alpha + p'), paper section 7.4"},
                                   {"pf-normalized", "the same with p divided by its largest value first"},
+                                  {"pf-strong", "normalized p and alpha = " + format_double(kStrongAlpha) +
+                                                    " (not in the paper: shows what a stronger contrast does)"},
                                   {"arap", "CGAL Surface_mesh_deformation ORIGINAL_ARAP, " +
                                                std::to_string(ArapOptions{}.iterations) + " iterations"}}},
                      {"non_rigidity", "RMS distance of a segment's deformed vertices from the best rigid motion of "
@@ -97,7 +104,7 @@ Experiment deformation_experiment() {
       if (path.empty()) continue;
       plan.inputs["meshes"].push_back(file_record(path));
       const std::string key = "deformation|" + std::to_string(id) + "|" + pf_method.label + "|" + std::to_string(samples) +
-                              "|" + std::to_string(o.seed);
+                              "|" + std::to_string(working_faces) + "|" + std::to_string(o.seed);
       ExperimentUnit u;
       u.key = key;
       u.label = "PSB model " + std::to_string(id);
@@ -107,9 +114,14 @@ Experiment deformation_experiment() {
         if (!model || model->human_segmentations.empty()) {
           throw InvalidArgumentError("deformation: PSB model " + std::to_string(id) + " has no human segmentation");
         }
-        const PreparedMesh& pm = prepared_mesh(path, 0);
+        // The working resolution of §6.1 (partition functions of fine meshes
+        // spread each cut over several parallel edges); the human labels are
+        // carried over by closest face.
+        const PreparedMesh& full = prepared_mesh(path, 0);
+        const PreparedMesh& pm = working_faces > 0 ? prepared_mesh(path, working_faces) : full;
         const TriangleMesh& mesh = pm.mesh;
-        const std::vector<int> labels = read_seg(model->human_segmentations.front(), mesh.num_faces());
+        std::vector<int> labels = read_seg(model->human_segmentations.front(), full.mesh.num_faces());
+        if (&pm != &full) labels = transfer_labels(full, labels, pm);
         const uint64_t seed = unit_seed(o.seed, key);
         const PartitionResult pf = partition_of(*o.registry, pm, pf_method, samples, seed, o.threads);
         const LimbHandle limb = limb_handle(mesh, labels, limb_options);
@@ -151,7 +163,8 @@ Experiment deformation_experiment() {
         const std::vector<std::pair<std::string, StiffnessOptions>> weightings = {
             {"uniform", {StiffnessWeights::Uniform, stiffness.alpha, false}},
             {"pf", {StiffnessWeights::PartitionFunction, stiffness.alpha, false}},
-            {"pf-normalized", {StiffnessWeights::PartitionFunction, stiffness.alpha, true}}};
+            {"pf-normalized", {StiffnessWeights::PartitionFunction, stiffness.alpha, true}},
+            {"pf-strong", {StiffnessWeights::PartitionFunction, kStrongAlpha, true}}};
         for (const auto& [label, options] : weightings) {
           const LinearFrameDeformer deformer(mesh, constraints, stiffness_weights(edges, pm.graph, &pf.value, options));
           row(label, model->category, std::numeric_limits<double>::quiet_NaN(), "factorization_seconds",
