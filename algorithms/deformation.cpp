@@ -496,20 +496,6 @@ LimbHandle limb_handle(const TriangleMesh& mesh, const std::vector<int>& face_la
       if (e >= 0) edge_faces[e].push_back(f);
     }
   }
-  std::map<int, std::set<int>> neighbours;
-  std::map<std::pair<int, int>, std::set<int>> boundary_vertices;
-  for (int e = 0; e < edges.num_edges(); ++e) {
-    for (size_t i = 0; i < edge_faces[e].size(); ++i) {
-      neighbours[face_labels[edge_faces[e][i]]];
-      for (size_t j = i + 1; j < edge_faces[e].size(); ++j) {
-        const int a = face_labels[edge_faces[e][i]], b = face_labels[edge_faces[e][j]];
-        if (a == b) continue;
-        neighbours[a].insert(b);
-        neighbours[b].insert(a);
-        for (int v : edges.edges[e]) boundary_vertices[{std::min(a, b), std::max(a, b)}].insert(v);
-      }
-    }
-  }
   // Area-weighted centroids.
   std::map<int, Vec3> seg_centroid;
   std::map<int, double> seg_area;
@@ -517,7 +503,8 @@ LimbHandle limb_handle(const TriangleMesh& mesh, const std::vector<int>& face_la
   double total = 0;
   for (int f = 0; f < nf; ++f) {
     const double a = face_area(mesh, f);
-    seg_centroid[face_labels[f]] += a * face_centroid(mesh, f);
+    auto it = seg_centroid.try_emplace(face_labels[f], Vec3::Zero()).first;
+    it->second += a * face_centroid(mesh, f);
     seg_area[face_labels[f]] += a;
     mesh_centroid += a * face_centroid(mesh, f);
     total += a;
@@ -525,30 +512,60 @@ LimbHandle limb_handle(const TriangleMesh& mesh, const std::vector<int>& face_la
   if (!(total > 0)) throw InvalidArgumentError("limb handle: the mesh has no area");
   mesh_centroid /= total;
   for (auto& [label, c] : seg_centroid) c /= std::max(seg_area[label], 1e-300);
-  LimbHandle out;
-  int leaf = -1;
-  double best = -1;
+  // Segment adjacency among segments of at least min_area of the surface
+  // (slivers, e.g. from carrying labels to a decimated mesh, are ignored).
+  auto significant = [&](int label) { return seg_area[label] >= o.min_area * total; };
+  std::map<int, std::set<int>> neighbours;
+  std::map<std::pair<int, int>, std::set<int>> boundary_vertices;
+  for (int e = 0; e < edges.num_edges(); ++e) {
+    for (size_t i = 0; i < edge_faces[e].size(); ++i) {
+      const int a = face_labels[edge_faces[e][i]];
+      if (!significant(a)) continue;
+      neighbours[a];
+      for (size_t j = i + 1; j < edge_faces[e].size(); ++j) {
+        const int b = face_labels[edge_faces[e][j]];
+        if (a == b || !significant(b)) continue;
+        neighbours[a].insert(b);
+        neighbours[b].insert(a);
+        for (int v : edges.edges[e]) boundary_vertices[{std::min(a, b), std::max(a, b)}].insert(v);
+      }
+    }
+  }
+  // Every leaf's chain towards the trunk; the largest one is the limb.
+  struct Chain {
+    std::vector<int> labels;
+    int trunk = -1;
+    double area = 0;
+  };
+  auto chain_from = [&](int leaf) {
+    Chain c{{leaf}, *neighbours[leaf].begin(), seg_area[leaf]};
+    while (neighbours[c.trunk].size() == 2 && c.area + seg_area[c.trunk] < 0.5 * total) {
+      const int next = c.trunk;
+      c.labels.push_back(next);
+      c.area += seg_area[next];
+      int further = -1;
+      for (int n : neighbours[next]) {
+        if (std::find(c.labels.begin(), c.labels.end(), n) == c.labels.end()) further = n;
+      }
+      if (further < 0) break;
+      c.trunk = further;
+    }
+    return c;
+  };
+  Chain best;
   for (const auto& [label, nbrs] : neighbours) {
     if (nbrs.size() != 1) continue;
-    const double d = (seg_centroid[label] - mesh_centroid).norm();
-    if (d > best) best = d, leaf = label;
+    Chain c = chain_from(label);
+    if (c.area > best.area) best = std::move(c);
   }
-  if (leaf < 0) throw InvalidArgumentError("limb handle: the segmentation has no segment with exactly one neighbour");
-  // Grow the chain from the leaf towards the trunk.
-  std::set<int> limb = {leaf};
-  out.limb_labels = {leaf};
-  double limb_area = seg_area[leaf];
-  out.trunk_label = *neighbours[leaf].begin();
-  while (neighbours[out.trunk_label].size() == 2 && limb_area + seg_area[out.trunk_label] < 0.5 * total) {
-    const int next = out.trunk_label;
-    limb.insert(next);
-    out.limb_labels.push_back(next);
-    limb_area += seg_area[next];
-    int further = -1;
-    for (int n : neighbours[next]) if (!limb.count(n)) further = n;
-    if (further < 0) break;
-    out.trunk_label = further;
+  if (best.labels.empty()) {
+    throw InvalidArgumentError("limb handle: the segmentation has no segment with exactly one neighbour");
   }
+  LimbHandle out;
+  out.limb_labels = best.labels;
+  out.trunk_label = best.trunk;
+  const std::set<int> limb(best.labels.begin(), best.labels.end());
+  const double limb_area = best.area;
   const std::set<int>& joint_set = boundary_vertices[{std::min(out.limb_labels.back(), out.trunk_label),
                                                       std::max(out.limb_labels.back(), out.trunk_label)}];
   if (joint_set.empty()) throw InvalidArgumentError("limb handle: the limb has no boundary with the trunk");

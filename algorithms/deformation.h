@@ -155,22 +155,24 @@ struct DeformationRequest {
   Json source;  // the file's content, for run metadata
 };
 
-// The experiments' automatic handle on a limb of a segmented model. The limb
-// starts at the leaf segment (exactly one neighbouring segment) whose centroid
-// is furthest from the mesh centroid and grows through each next segment that
-// has exactly two neighbours (a chain: foot, lower leg, upper leg), stopping
-// at the trunk (three or more neighbours) or before the limb would cover half
-// the surface. The joint is the centroid of the limb's boundary with the
-// trunk. The region of influence is the limb plus every face within `band` x
-// the limb's length (edge-path distance from the joint) on the trunk side;
-// the handle is the limb's vertices further than `handle_fraction` x its
-// length from the joint; the rotation axis passes through the joint along the
-// surface's thinnest principal direction made perpendicular to the limb
-// direction (joint -> limb centroid), so the limb swings in the main plane.
+// The experiments' automatic handle on a limb of a segmented model (segments
+// below `min_area` of the surface are ignored throughout). From every leaf
+// segment (exactly one neighbouring segment) a chain grows through each next
+// segment that has exactly two neighbours (foot, lower leg, upper leg),
+// stopping at the trunk (three or more neighbours) or before it would cover
+// half the surface; the chain with the largest area is the limb. The joint
+// is the centroid of the limb's boundary with the trunk. The region of
+// influence is the limb plus every face within `band` x the limb's length
+// (edge-path distance from the joint) on the trunk side; the handle is the
+// limb's vertices further than `handle_fraction` x its length from the joint;
+// the rotation axis passes through the joint along the surface's thinnest
+// principal direction made perpendicular to the limb direction (joint -> limb
+// centroid), so the limb swings in the main plane.
 struct LimbHandleOptions {
   double angle_degrees = 60;
   double band = 0.25;
   double handle_fraction = 0.5;
+  double min_area = 0.01;  // segments smaller than this fraction of the surface are ignored
 };
 struct LimbHandle {
   std::vector<int> limb_labels;  // leaf first

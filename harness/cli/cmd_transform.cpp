@@ -3,6 +3,8 @@
 #include "algorithms/decimation.h"
 #include "algorithms/errors.h"
 #include "algorithms/mesh_io.h"
+#include "algorithms/surface_transfer.h"
+#include "datasets/psb.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
 #include "harness/experiments/common.h"
@@ -13,7 +15,7 @@ namespace randcuts {
 
 void add_transform_command(CLI::App& app, Registry& /*registry*/) {
   struct Args {
-    std::string mesh, out;
+    std::string mesh, out, labels, labels_out;
     int faces = 0;
     double noise = 0;
     unsigned long long noise_seed = 1;
@@ -25,9 +27,13 @@ void add_transform_command(CLI::App& app, Registry& /*registry*/) {
   cmd->add_option("--noise", a->noise, "move vertices by N(0, sigma x mean edge length) along random directions");
   cmd->add_option("--noise-seed", a->noise_seed, "seed of the noise")->capture_default_str();
   cmd->add_option("-o,--output", a->out, "output mesh (.off or .ply)")->required();
+  cmd->add_option("--labels", a->labels, "a segmentation (.seg) of MESH to carry to the output (closest face)");
+  cmd->add_option("--labels-out", a->labels_out, "where --labels goes: one label per output face");
   cmd->callback([a] {
     if (a->faces < 0 || a->noise < 0) throw InvalidArgumentError("--faces and --noise must not be negative");
+    if (a->labels.empty() != a->labels_out.empty()) throw InvalidArgumentError("--labels and --labels-out go together");
     TriangleMesh mesh = read_mesh(a->mesh);
+    const TriangleMesh input = a->labels.empty() ? TriangleMesh{} : mesh;
     if (a->faces > 0) {
       DecimationOptions d;
       d.target_faces = a->faces;
@@ -41,7 +47,12 @@ void add_transform_command(CLI::App& app, Registry& /*registry*/) {
     if (format_from_extension(a->out) == MeshFormat::Ply) write_ply(a->out, mesh);
     else write_off(a->out, mesh);
     std::cerr << a->mesh << " -> " << with_commas(mesh.num_faces()) << " faces\n";
-    print_outputs({{"mesh", a->out}});
+    std::vector<std::pair<std::string, std::string>> outputs = {{"mesh", a->out}};
+    if (!a->labels.empty()) {
+      write_seg(a->labels_out, transfer_face_labels(input, read_seg(a->labels, input.num_faces()), mesh));
+      outputs.emplace_back("segmentation", a->labels_out);
+    }
+    print_outputs(outputs);
   });
 }
 

@@ -69,8 +69,8 @@ Experiment deformation_experiment() {
     plan.settings = {{"angles_degrees", angles},
                      {"working_faces", working_faces},
                      {"partition_function", {{"method", pf_method.method}, {"samples", samples}}},
-                     {"segmentation", "the first human segmentation of each model (N_0.seg), carried to the working mesh by "
-                                      "closest face"},
+                     {"segmentation", "the first human segmentation of each model (N_0.seg, else N_1.seg, ...) that "
+                                      "has a limb, carried to the working mesh by closest face"},
                      {"limb", "chain of segments from the leaf segment furthest from the mesh centroid to the trunk; "
                               "handle = its vertices beyond " +
                                   format_double(limb_options.handle_fraction) + " x its length from the joint; region = "
@@ -120,11 +120,25 @@ Experiment deformation_experiment() {
         const PreparedMesh& full = prepared_mesh(path, 0);
         const PreparedMesh& pm = working_faces > 0 ? prepared_mesh(path, working_faces) : full;
         const TriangleMesh& mesh = pm.mesh;
-        std::vector<int> labels = read_seg(model->human_segmentations.front(), full.mesh.num_faces());
-        if (&pm != &full) labels = transfer_labels(full, labels, pm);
+        // The first human segmentation that has a limb (a leaf segment).
+        std::vector<int> labels;
+        LimbHandle limb;
+        int used = -1;
+        for (size_t k = 0; k < model->human_segmentations.size() && used < 0; ++k) {
+          labels = read_seg(model->human_segmentations[k], full.mesh.num_faces());
+          if (&pm != &full) labels = transfer_labels(full, labels, pm);
+          try {
+            limb = limb_handle(mesh, labels, limb_options);
+            used = static_cast<int>(k);
+          } catch (const InvalidArgumentError&) {
+          }
+        }
         const uint64_t seed = unit_seed(o.seed, key);
+        if (used < 0) {
+          return std::vector<ExperimentRow>{
+              {std::to_string(id), "pf", model->category, std::numeric_limits<double>::quiet_NaN(), seed, "no_limb", 1.0}};
+        }
         const PartitionResult pf = partition_of(*o.registry, pm, pf_method, samples, seed, o.threads);
-        const LimbHandle limb = limb_handle(mesh, labels, limb_options);
         const DeformationConstraints& constraints = limb.request.constraints;
         const MeshEdges edges = mesh_edges(mesh);
         // p' (before the weight formula), to see where the bending goes.
@@ -186,6 +200,7 @@ Experiment deformation_experiment() {
         row("pf", model->category, std::numeric_limits<double>::quiet_NaN(), "limb_segments",
             static_cast<double>(limb.limb_labels.size()));
         row("pf", model->category, std::numeric_limits<double>::quiet_NaN(), "trunk_segment", limb.trunk_label);
+        row("pf", model->category, std::numeric_limits<double>::quiet_NaN(), "human_segmentation", used);
         return rows;
       };
       plan.units.push_back(std::move(u));

@@ -69,7 +69,13 @@ Experiment registration_experiment() {
       throw InvalidArgumentError("registration: no pose sets (set RANDCUTS_DATA_DIR or --poses)");
     }
     plan.inputs["poses"] = o.poses_dir;
-    for (const std::string animal : {"cat", "lion", "horse"}) {
+    // --meshes names the animals (default: all three).
+    const std::vector<std::string> animals =
+        o.meshes.empty() ? std::vector<std::string>{"cat", "lion", "horse"} : o.meshes;
+    for (const std::string& animal : animals) {
+      if (animal != "cat" && animal != "lion" && animal != "horse") {
+        throw InvalidArgumentError("registration: --meshes names pose sets (cat, lion, horse), not '" + animal + "'");
+      }
       std::vector<std::string> files = pose_files(o.poses_dir, animal);
       if (static_cast<int>(files.size()) > poses_per_animal) files.resize(poses_per_animal);
       if (files.size() < 2) continue;
