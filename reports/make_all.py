@@ -26,7 +26,7 @@ PY = sys.executable
 
 ELEPHANT = os.path.join(ROOT, "datasets", "meshes", "elephant.off")
 GALLERY = ["samples", "partition_gallery", "convergence", "noise", "tessellation", "pose", "alternatives",
-           "segmentations", "consistent_cuts"]
+           "segmentations", "consistent_cuts", "registration", "deformation"]
 
 
 class Runner:
@@ -95,7 +95,8 @@ def main(argv=None):
 
     # 1. Experiments.
     exp = os.path.join(data_dir, "experiments")
-    for name in ("convergence", "timing", "noise", "tessellation", "pose", "intra-class", "randomization"):
+    for name in ("convergence", "timing", "noise", "tessellation", "pose", "intra-class", "randomization",
+                 "registration", "deformation"):
         run.rc("experiment", name, "--out", exp, *size, tolerate=True)
 
     # 2. Benchmark evaluation.
@@ -160,6 +161,56 @@ def main(argv=None):
             pf = os.path.join(fig, f"pose_{os.path.splitext(name)[0]}.csv")
             run.rc("partition", mesh, "-o", pf, skip_if=pf)
             pose_args += ["--pose", mesh, pf]
+    # Registration (Fig. 15): the first horse pose aligned with the next six.
+    registration_rows = []
+    if poses:
+        horses = sorted(os.listdir(os.path.join(poses, "horse")))[:7]
+        for name in horses:
+            mesh = os.path.join(poses, "horse", name)
+            pf = os.path.join(fig, f"pose_{os.path.splitext(name)[0]}.csv")
+            run.rc("partition", mesh, "-o", pf, skip_if=pf)
+        source = os.path.join(poses, "horse", horses[0])
+        source_pf = os.path.join(fig, f"pose_{os.path.splitext(horses[0])[0]}.csv")
+        for sampling, label in (("pf", "partition function"), ("uniform", "uniform")):
+            for name in horses[1:]:
+                stem = os.path.splitext(name)[0]
+                target = os.path.join(poses, "horse", name)
+                result = os.path.join(fig, f"register_{sampling}_{stem}.json")
+                aligned = os.path.join(fig, f"register_{sampling}_{stem}.off")
+                run.rc("register", source, target, "--sampling", sampling, "--source-pf", source_pf, "--target-pf",
+                       os.path.join(fig, f"pose_{stem}.csv"), "--evaluate", "--aligned", aligned, "-o", result,
+                       skip_if=[result, aligned])
+                registration_rows += ["--row", label, target, aligned, result]
+        registration_rows = [source, source_pf] + registration_rows
+    # Deformation (Fig. 16): a limb of a four-legged animal and of a human at
+    # the experiment's 4K-face working resolution, rotated by 60 degrees.
+    deformation_args = []
+    if psb:
+        for mid, name in ((381, "fourleg 381"), (1, "human 1")):
+            base = os.path.join(fig, f"deform_{mid}")
+            mesh, seg, pf, handles = base + ".off", base + ".seg", base + ".csv", base + "_handles.json"
+            run.rc("transform", os.path.join(psb, "data", "off", f"{mid}.off"), "--faces", "4000", "-o", mesh, "--labels",
+                   os.path.join(psb, "data", "seg", "Benchmark", str(mid), f"{mid}_0.seg"), "--labels-out", seg,
+                   skip_if=[mesh, seg])
+            run.rc("partition", mesh, "-o", pf, skip_if=pf)
+            deformation_args += ["--model", name, mesh, seg, handles]
+            for label, extra in (("uniform", ["--weights", "uniform"]), ("pf", []),
+                                 ("pf-strong", ["--normalize-pf", "--pf-alpha", "0.05"]), ("arap", ["--solver", "arap"])):
+                out_mesh, out_json = f"{base}_{label}.off", f"{base}_{label}.json"
+                run.rc("deform", mesh, "--limb", seg, "--angle", "60", "--pf", pf, *extra, "--write-handles", handles,
+                       "-o", out_mesh, "--json", out_json, skip_if=[out_mesh, out_json, handles])
+                title = {"uniform": "uniform weights", "pf": "partition function (paper)",
+                         "pf-strong": "PF normalized, alpha 0.05", "arap": "CGAL ARAP"}[label]
+                deformation_args += ["--deformed", name, title, out_mesh, out_json]
+    # ICP check against Open3D (optional: Debian python3-open3d).
+    open3d_csv = os.path.join(fig, "open3d_icp_check.csv")
+    check_pairs = []
+    if poses:
+        horses = sorted(os.listdir(os.path.join(poses, "horse")))
+        for other in horses[1:3]:
+            check_pairs += ["--pair", os.path.join(poses, "horse", horses[0]), os.path.join(poses, "horse", other)]
+    run.run([PY, os.path.join(ROOT, "harness", "tools", "open3d_icp_check.py"), "--randcuts", a.randcuts, *check_pairs,
+             "-o", open3d_csv], skip_if=open3d_csv, tolerate=True)
     gallery_panels = []
     if psb:
         for mid in (1, 2, 3, 4):
@@ -216,6 +267,15 @@ def main(argv=None):
                        *meta(os.path.join(ev, "eval.json")))
         run.script(os.path.join("tables", "eval_summary.py"), os.path.join(ev, "summary.csv"), "-o",
                    os.path.join(out, "benchmark.md"), "--latex", os.path.join(out, "benchmark.tex"))
+    if registration_rows:
+        run.script("fig_registration.py", *registration_rows, "--csv", os.path.join(exp, "registration.csv"),
+                   "-o", os.path.join(out, "registration"), *meta(os.path.join(exp, "registration.json")))
+    if deformation_args:
+        run.script("fig_deformation.py", *deformation_args, "-o", os.path.join(out, "deformation"),
+                   *meta(os.path.join(exp, "deformation.json")))
+    run.script(os.path.join("tables", "applications.py"), exp, "-o", os.path.join(out, "applications.md"),
+               "--latex", os.path.join(out, "applications.tex"),
+               *(["--open3d", open3d_csv] if os.path.exists(open3d_csv) else []))
     if os.path.exists(os.path.join(exp, "timing.csv")):
         run.script(os.path.join("tables", "timing.py"), os.path.join(exp, "timing.csv"), "-o", os.path.join(out, "timing.md"),
                    "--latex", os.path.join(out, "timing.tex"), "--meta", os.path.join(exp, "timing.json"))

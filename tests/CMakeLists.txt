@@ -44,3 +44,9 @@ add_test(NAME experiments.default_size
           ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_default_experiments.py
           ${CMAKE_BINARY_DIR}/ci-experiments)
 set_tests_properties(experiments.default_size PROPERTIES TIMEOUT 1500)
+# Our ICP against Open3D's on the same point sets (optional: skipped without
+# Debian's python3-open3d, which is not in RANDCUTS_PACKAGES).
+add_test(NAME registration.open3d_check
+  COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/harness/tools/open3d_icp_check.py
+          --randcuts $<TARGET_FILE:randcuts> -o ${CMAKE_BINARY_DIR}/open3d_icp_check.csv)
+set_tests_properties(registration.open3d_check PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -96,6 +96,44 @@ class ReportScripts(unittest.TestCase):
                   [(m, c, 2, 2, 0.2, 0.1, 0.1, 0.1, ri, 0.1, 0.05, 0.1, 0.05, 1.5, 6, 6, 7)
                    for m, ri in (("mincut", 0.1), ("Human", 0.09), ("None", 0.6)) for c in ("all", "Ant")])
 
+        # Applications (registration, deformation) and the Open3D check.
+        reg = []
+        for animal in ("horse", "cat"):
+            for i, sampling in enumerate(("pf", "uniform")):
+                for t in range(3):
+                    setting = f"a|b|{t}"
+                    reg += [("registration", animal, sampling, setting, t, 1, "success", int(t > i)),
+                            ("registration", animal, sampling, setting, t, 1, "success_absolute", int(t > i)),
+                            ("registration", animal, sampling, setting, t, 1, "flipped", int(t <= i)),
+                            ("registration", animal, sampling, setting, t, 1, "error", 0.1 * (t + 1)),
+                            ("registration", animal, sampling, setting, t, 1, "oracle_error", 0.05)]
+                reg += [("registration", animal, sampling, "summary", "", 0, "success_rate", 0.5),
+                        ("registration", animal, sampling, "summary", "", 0, "flip_rate", 0.25),
+                        ("registration", animal, sampling, "summary", "", 0, "trials", 3)]
+        write_csv(os.path.join(d, "registration.csv"), h, reg)
+        dfm = []
+        for model in ("381", "1"):
+            for k, method in enumerate(("uniform", "pf", "arap")):
+                for angle in (30, 60):
+                    for metric in ("mean_non_rigidity", "limb_non_rigidity", "max_non_rigidity", "bend_share_high_pf",
+                                   "high_pf_edge_share"):
+                        dfm.append(("deformation", model, method, "Fourleg", angle, 1, metric, 0.01 * angle / (k + 1)))
+        write_csv(os.path.join(d, "deformation.csv"), h, dfm)
+        write_csv(os.path.join(d, "open3d.csv"), ["source", "target", "variant", "restarts", "points", "max_transform_difference",
+                                                  "max_relative_rmsd_difference", "restarts_agreeing_1e-6", "winner_ours",
+                                                  "winner_open3d", "open3d_version"],
+                  [("a.off", "b.off", "rigid", 8, 1000, 1e-15, 2e-15, 8, 1, 1, "0.16.1")])
+        cls.register_json = os.path.join(d, "register.json")
+        with open(cls.register_json, "w") as f:
+            json.dump({"git_revision": "test", "ground_truth": {"relative_error": 0.3, "flipped": True}}, f)
+        cls.handles = os.path.join(d, "handles.json")
+        with open(cls.handles, "w") as f:
+            json.dump({"region_of_influence": {"faces": list(range(20))}, "handles": [{"vertices": [0, 1, 2, 7, 8]}]}, f)
+        cls.deform_json = os.path.join(d, "deform.json")
+        with open(cls.deform_json, "w") as f:
+            json.dump({"git_revision": "test", "segments": {"non_rigidity": [{"segment": 0, "non_rigidity": 0.02},
+                                                                              {"segment": 1, "non_rigidity": 0.05}]}}, f)
+
     @classmethod
     def tearDownClass(cls):
         cls.tmp.cleanup()
@@ -161,6 +199,26 @@ class ReportScripts(unittest.TestCase):
         self.run_script(os.path.join(REPORTS, "fig_pose.py"), "--pose", self.mesh, self.pf, "--pose", self.mesh, self.pf,
                         "--instance", self.mesh, self.pf, "--csv", os.path.join(self.d, "pose.csv"), "-o", base)
         self.check_figure(base)
+
+    def test_application_figures(self):
+        base = os.path.join(self.d, "registration")
+        self.run_script(os.path.join(REPORTS, "fig_registration.py"), self.mesh, self.pf, "--row", "pf", self.mesh, self.mesh,
+                        self.register_json, "--row", "uniform", self.mesh, self.mesh, self.register_json, "--csv",
+                        os.path.join(self.d, "registration.csv"), "-o", base)
+        self.check_figure(base)
+        base = os.path.join(self.d, "deformation")
+        self.run_script(os.path.join(REPORTS, "fig_deformation.py"), "--model", "grid", self.mesh, self.seg, self.handles,
+                        "--deformed", "grid", "uniform", self.mesh, self.deform_json, "--deformed", "grid", "pf", self.mesh,
+                        self.deform_json, "-o", base)
+        self.check_figure(base)
+
+    def test_application_tables(self):
+        md, tex = os.path.join(self.d, "app.md"), os.path.join(self.d, "app.tex")
+        self.run_script(os.path.join(REPORTS, "tables", "applications.py"), self.d, "-o", md, "--latex", tex, "--open3d",
+                        os.path.join(self.d, "open3d.csv"))
+        for needle in ("Registration", "| horse", "| 67%", "Deformation", "partition function (paper)", "2/2", "Open3D 0.16.1"):
+            self.check_table(md, needle)
+        self.check_table(tex, r"\begin{tabular}")
 
     def test_tables(self):
         md, tex = os.path.join(self.d, "t.md"), os.path.join(self.d, "t.tex")

@@ -11,10 +11,11 @@ of the final 4x4 transforms, of the RMSDs, and whether both pick the same
 winning restart. Open3D is optional (Debian python3-open3d); without it the
 script exits with code 77 (ctest: skipped).
 
-  open3d_icp_check.py [--pair SOURCE TARGET ...] [--randcuts BIN] -o OUT.csv [--markdown OUT.md]
+  open3d_icp_check.py [--pair SOURCE TARGET ...] [--randcuts BIN] -o OUT.csv
 
 Without --pair it checks the embedded elephant against a moved, scaled and
 noise-perturbed copy (written by `randcuts transform` + this script).
+reports/tables/applications.py --open3d OUT.csv renders the table.
 """
 import argparse
 import csv
@@ -26,13 +27,18 @@ import tempfile
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
-from rclib import meshio  # noqa: E402
-from rclib.tables import markdown_table  # noqa: E402
-
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SKIP = 77
+
+
+def read_off(path):
+    """Vertices and triangles of an ASCII OFF file as randcuts writes it."""
+    with open(path) as f:
+        tokens = f.read().split()
+    nv, nf = int(tokens[1]), int(tokens[2])
+    verts = np.array(tokens[4:4 + 3 * nv], dtype=float).reshape(nv, 3)
+    faces = np.array(tokens[4 + 3 * nv:4 + 3 * nv + 4 * nf], dtype=np.int64).reshape(nf, 4)[:, 1:]
+    return verts, faces
 
 
 def load_points(path):
@@ -50,7 +56,7 @@ def moved_copy(randcuts, mesh, out_dir):
                    capture_output=True)
     base = os.path.join(out_dir, "base.off")
     subprocess.run([randcuts, "transform", mesh, "--faces", "4000", "-o", base], check=True, capture_output=True)
-    verts, faces = meshio.read_off(noisy)
+    verts, faces = read_off(noisy)
     a = 0.7
     rot = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
     verts = 1.3 * verts @ rot.T + np.array([0.2, -0.1, 0.4])
@@ -73,7 +79,8 @@ def check_pair(o3d, randcuts, source, target, work, variant, args):
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise SystemExit(f"randcuts register failed: {r.stderr}")
-    ours = meshio.read_json(out_json)
+    with open(out_json) as f:
+        ours = json.load(f)
     src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(load_points(os.path.join(work, "source_points.csv"))))
     tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(load_points(os.path.join(work, "target_points.csv"))))
     estimation = reg.TransformationEstimationPointToPoint(variant == "similarity")
@@ -104,7 +111,6 @@ def main(argv=None):
     p.add_argument("--iterations", type=int, default=30)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("-o", "--output", required=True, help="CSV, one row per pair and variant")
-    p.add_argument("--markdown")
     a = p.parse_args(argv)
     try:
         import open3d as o3d  # noqa: F401
@@ -123,15 +129,6 @@ def main(argv=None):
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         w.writerows(rows)
-    if a.markdown:
-        header = ["source", "target", "ICP", "restarts", "points", "max transform difference", "max RMSD difference",
-                  "restarts agreeing (1e-6)", "winner (ours / Open3D)"]
-        body = [[r["source"], r["target"], r["variant"], r["restarts"], r["points"], f"{r['max_transform_difference']:.1e}",
-                 f"{r['max_relative_rmsd_difference']:.1e}", f"{r['restarts_agreeing_1e-6']}/{r['restarts']}",
-                 f"{r['winner_ours']} / {r['winner_open3d']}"] for r in rows]
-        with open(a.markdown, "w") as f:
-            f.write(f"# ICP check against Open3D {rows[0]['open3d_version']} (point-to-point, one-sided)\n\n")
-            f.write(markdown_table(header, body) + "\n")
     bad = [r for r in rows if r["max_transform_difference"] > 1e-6 and r["restarts_agreeing_1e-6"] < r["restarts"] // 2]
     if bad:
         print(f"disagreement with Open3D: {bad}")
