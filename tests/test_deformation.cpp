@@ -295,16 +295,17 @@ TEST(Arap, RigidMotionOfAFreeMeshAndTheLimb) {
 }
 
 TEST(LimbHandle, FindsTheLimbOfTheTwoBoxShape) {
-  const TriangleMesh mesh = two_box_limb(6, 2);
+  // Both parts are leaves; the limb (area 33) is larger than the base (29).
+  const TriangleMesh mesh = two_box_limb(8, 2);
   std::vector<int> labels(mesh.num_faces());
   for (int f = 0; f < mesh.num_faces(); ++f) labels[f] = face_centroid(mesh, f).y() > 1.0 + 1e-9 ? 1 : 0;
   const LimbHandle h = limb_handle(mesh, labels, {});
   ASSERT_EQ(h.limb_labels, std::vector<int>{1});
   EXPECT_EQ(h.trunk_label, 0);
   EXPECT_NEAR(h.joint.y(), 1.0, 1e-12);
-  EXPECT_NEAR(h.limb_length, 6.0, 1.0);
+  EXPECT_NEAR(h.limb_length, 8.0, 1.0);
   EXPECT_NEAR(std::abs(h.axis.dot(Vec3::UnitY())), 0.0, 1e-12);  // perpendicular to the limb
-  for (int v : h.request.constraints.handles[0]) EXPECT_GT(mesh.vertices[v].y(), 1.0 + 0.5 * 6 - 1.0);
+  for (int v : h.request.constraints.handles[0]) EXPECT_GT(mesh.vertices[v].y(), 1.0 + 0.5 * h.limb_length - 1e-9);
   EXPECT_THROW(limb_handle(mesh, std::vector<int>(mesh.num_faces(), 0), {}), InvalidArgumentError);
   EXPECT_THROW(limb_handle(mesh, {1, 2}, {}), InvalidArgumentError);
 }
