@@ -11,6 +11,7 @@ add_library(randcuts_harness SHARED
   cli/cli.cpp
   cli/cli_common.cpp
   cli/cmd_compare.cpp
+  cli/cmd_deform.cpp
   cli/cmd_eval.cpp
   cli/cmd_experiment.cpp
   cli/cmd_field.cpp
@@ -18,6 +19,7 @@ add_library(randcuts_harness SHARED
   cli/cmd_info.cpp
   cli/cmd_list.cpp
   cli/cmd_partition.cpp
+  cli/cmd_register.cpp
   cli/cmd_run.cpp
   cli/cmd_segment.cpp
   cli/cmd_submit.cpp
@@ -29,12 +31,14 @@ add_library(randcuts_harness SHARED
   evaluation/reports_bridge.cpp
   experiments/common.cpp
   experiments/convergence.cpp
+  experiments/deformation.cpp
   experiments/experiments.cpp
   experiments/intra_class.cpp
   experiments/noise.cpp
   experiments/pose.cpp
   experiments/randomization.cpp
   experiments/settings.cpp
+  experiments/registration.cpp
   experiments/tessellation.cpp
   experiments/timing.cpp
 )
@@ -55,6 +59,7 @@ target_link_libraries(randcuts PRIVATE randcuts_harness)
 if(RANDCUTS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(randcuts_benchmarks
+    benchmarks/bench_applications.cpp
     benchmarks/bench_baselines.cpp
     benchmarks/bench_dual_graph.cpp
     benchmarks/bench_python_overhead.cpp

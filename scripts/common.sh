@@ -18,6 +18,7 @@ RANDCUTS_PACKAGES=(
   slurm-wlm munge
   pybind11-dev python3-dev python3-pytest
   nodejs npm chromium
+  libnanoflann-dev python3-open3d
 )
 
 log() { printf '[randcuts] %s\n' "$*" >&2; }

@@ -37,6 +37,8 @@ set(RANDCUTS_TESTS
   test_references
   test_shards
   test_fuzz_regressions
+  test_registration
+  test_deformation
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -55,7 +57,8 @@ add_test(NAME reports.scripts
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # Every experiment at its default size, one test each (SKIPPED when the data it
 # needs is absent), then the stability table from all of them.
-set(RANDCUTS_DEFAULT_EXPERIMENTS convergence timing noise tessellation pose intra-class randomization)
+set(RANDCUTS_DEFAULT_EXPERIMENTS convergence timing noise tessellation pose intra-class randomization registration
+    deformation)
 foreach(e ${RANDCUTS_DEFAULT_EXPERIMENTS})
   add_test(NAME experiments.default_size.${e}
     COMMAND ${CMAKE_COMMAND} -E env RANDCUTS_CLI=$<TARGET_FILE:randcuts>
@@ -137,3 +140,9 @@ else()
   add_test(NAME viewer.browser COMMAND sh -c "echo 'SKIPPED: the viewer is disabled (no Node.js or npm ci)'; exit 77")
 endif()
 set_tests_properties(viewer.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Our ICP against Open3D's on the same point sets (optional: skipped without
+# Debian's python3-open3d, which the set-up command installs).
+add_test(NAME registration.open3d_check
+  COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/harness/tools/open3d_icp_check.py
+          --randcuts $<TARGET_FILE:randcuts> -o ${PROJECT_BINARY_DIR}/open3d_icp_check.csv)
+set_tests_properties(registration.open3d_check PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

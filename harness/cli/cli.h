@@ -41,5 +41,7 @@ void add_eval_command(CLI::App& app, Registry& registry);
 void add_experiment_command(CLI::App& app, Registry& registry);
 void add_submit_command(CLI::App& app, Registry& registry);  // eval/experiment as Slurm array jobs
 void add_view_command(CLI::App& app, Registry& registry);
+void add_register_command(CLI::App& app, Registry& registry);
+void add_deform_command(CLI::App& app, Registry& registry);
 
 }  // namespace randcuts

@@ -21,6 +21,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 CLI = os.environ.get("RANDCUTS_CLI", os.path.join(ROOT, "build", "bin", "randcuts"))
 SKIPPED = 77
 COLUMNS = ["experiment", "mesh", "method", "setting", "x", "seed", "metric", "value"]
+NEEDS_PSB = {"intra-class", "deformation"}
+NEEDS_POSES = {"registration"}
 
 
 def have_psb():
@@ -34,8 +36,11 @@ def have_poses():
 
 
 def run_one(name, out_root):
-    if name == "intra-class" and not have_psb():
+    if name in NEEDS_PSB and not have_psb():
         print(f"SKIPPED {name}: benchmark data not found (set RANDCUTS_DATA_DIR)")
+        return SKIPPED
+    if name in NEEDS_POSES and not have_poses():
+        print(f"SKIPPED {name}: pose sets not found (set RANDCUTS_DATA_DIR)")
         return SKIPPED
     if name == "pose" and not (have_psb() and have_poses()):
         print(f"SKIPPED {name}: pose sets or benchmark not found (set RANDCUTS_DATA_DIR)")
