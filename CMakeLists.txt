@@ -91,6 +91,10 @@ target_include_directories(randcuts_library PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/randcuts>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+if(RANDCUTS_SANITIZE)
+  # A sanitized package: whatever links it must load the sanitizer runtimes first.
+  target_link_options(randcuts_library INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+endif()
 
 # The viewer page template (viewer/), filled by `randcuts view`.
 set(RANDCUTS_VIEWER_TEMPLATE ${PROJECT_BINARY_DIR}/viewer/randcuts-viewer.html)

@@ -223,6 +223,14 @@ DualGraph build_dual_graph(const TriangleMesh& mesh, const DualGraphOptions& opt
   recompute_arc_costs(g);
   build_csr(g);
   label_components(g);
+  // Finite coordinates can still overflow products (areas, lengths squared):
+  // the readers bound coordinates, this catches meshes built in memory.
+  for (int a = 0; a < na; ++a) {
+    if (!std::isfinite(g.cut_cost[a]) || !std::isfinite(g.traversal_cost[a])) {
+      throw InvalidMeshError("the mesh's coordinates are too large: edge costs overflow (arc " + std::to_string(a) +
+                             "); rescale the mesh");
+    }
+  }
 
   if (summary) {
     MeshSummary& s = *summary;

@@ -16,6 +16,13 @@ namespace randcuts {
 using Vec3 = Eigen::Vector3d;
 using Triangle = std::array<int, 3>;
 
+// Largest coordinate magnitude a reader accepts: beyond it, areas and squared
+// lengths overflow double (no real mesh comes near).
+inline constexpr double kMaxCoordinate = 1e30;
+inline bool coordinates_in_range(const Vec3& v) {
+  return v.allFinite() && v.cwiseAbs().maxCoeff() <= kMaxCoordinate;
+}
+
 struct TriangleMesh {
   std::vector<Vec3> vertices;
   // Triangles in input order. A k-gon of the input becomes k-2 consecutive

@@ -139,12 +139,12 @@ void add_polygon(TriangleMesh& mesh, const std::vector<int>& poly) {
 }
 
 void check_finite(const Vec3& v, long long index, const std::string& name, int line) {
-  if (!std::isfinite(v.x()) || !std::isfinite(v.y()) || !std::isfinite(v.z())) {
+  if (!coordinates_in_range(v)) {
     std::ostringstream msg;
     msg << name;
     if (line > 0) msg << ":" << line;
-    msg << ": vertex " << with_commas(index) << " has a non-finite coordinate (" << v.x() << " "
-        << v.y() << " " << v.z() << ")";
+    msg << ": vertex " << with_commas(index) << " has a " << (v.allFinite() ? "coordinate beyond ±1e30" : "non-finite coordinate")
+        << " (" << v.x() << " " << v.y() << " " << v.z() << ")";
     throw InvalidMeshError(msg.str());
   }
 }
@@ -648,8 +648,8 @@ TriangleMesh read_stl_binary(const std::string& buffer, const std::string& name)
     for (int c = 0; c < 3; ++c) {
       Vec3 v;
       for (int k = 0; k < 3; ++k) v[k] = in.read<float>("a facet");
-      if (!v.allFinite()) {
-        throw InvalidMeshError(name + ": facet " + with_commas(t) + " has a non-finite coordinate");
+      if (!coordinates_in_range(v)) {
+        throw InvalidMeshError(name + ": facet " + with_commas(t) + " has a non-finite coordinate or one beyond ±1e30");
       }
       poly[c] = weld.add(v);
     }
@@ -693,7 +693,7 @@ TriangleMesh read_stl_ascii(const std::string& buffer, const std::string& name) 
         if (c.empty()) in.fail_format("a vertex of facet " + with_commas(facet) + " has fewer than 3 coordinates");
         v[k] = in.to_double(c, "a coordinate of facet " + with_commas(facet));
       }
-      if (!v.allFinite()) in.fail_mesh("facet " + with_commas(facet) + " has a non-finite coordinate");
+      if (!coordinates_in_range(v)) in.fail_mesh("facet " + with_commas(facet) + " has a non-finite coordinate or one beyond ±1e30");
       poly.push_back(weld.add(v));
     }
     if (poly.size() < 3) in.fail_mesh("facet " + with_commas(facet) + " has " + std::to_string(poly.size()) + " vertices; a face needs at least 3");

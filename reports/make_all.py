@@ -198,7 +198,7 @@ def main(argv=None):
                                  ("pf-strong", ["--normalize-pf", "--pf-alpha", "0.05"]), ("arap", ["--solver", "arap"])):
                 out_mesh, out_json = f"{base}_{label}.off", f"{base}_{label}.json"
                 run.rc("deform", mesh, "--limb", seg, "--angle", "60", "--pf", pf, *extra, "--write-handles", handles,
-                       "-o", out_mesh, "--json", out_json, skip_if=[out_mesh, out_json, handles])
+                       "-o", out_mesh, "--meta", out_json, skip_if=[out_mesh, out_json, handles])
                 title = {"uniform": "uniform weights", "pf": "partition function (paper)",
                          "pf-strong": "PF normalized, alpha 0.05", "arap": "CGAL ARAP"}[label]
                 deformation_args += ["--deformed", name, title, out_mesh, out_json]

@@ -391,7 +391,7 @@ TEST(DeformCommand, WritesTheMeshIdenticallyForAnyThreadCount) {
   for (int f = 0; f < mesh.num_faces(); ++f) labels[f] = face_centroid(mesh, f).y() > 1.0 + 1e-9 ? 1 : 0;
   write_seg(dir + "/limb.seg", labels);
   const std::string base = "deform '" + dir + "/limb.off' --limb '" + dir + "/limb.seg' --angle 45 -n 60 ";
-  const test::CliResult a = test::run_cli(base + "--threads 1 -o '" + dir + "/a.off' --json '" + dir + "/a.json' --write-handles '" +
+  const test::CliResult a = test::run_cli(base + "--threads 1 -o '" + dir + "/a.off' --meta '" + dir + "/a.json' --write-handles '" +
                                           dir + "/h.json'");
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const test::CliResult b = test::run_cli(base + "--threads 2 -o '" + dir + "/b.off'");

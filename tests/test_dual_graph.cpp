@@ -47,6 +47,25 @@ TEST(DualGraph, CubeEdgesAreConvexAndDiagonalsFlat) {
   EXPECT_EQ(flat, 6);
 }
 
+// A fuzzing finding: finite coordinates near 1e300 overflowed the costs to inf.
+TEST(DualGraph, CoordinatesThatOverflowTheCostsAreRejected) {
+  TriangleMesh cube = make_cube(1);
+  for (Vec3& v : cube.vertices) v *= 1e300;
+  try {
+    build_dual_graph(cube);
+    FAIL() << "accepted a mesh whose costs overflow";
+  } catch (const InvalidMeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("coordinates are too large"), std::string::npos) << e.what();
+  }
+  const std::string off = "OFF\n3 1 0\n0 0 0\n1e31 0 0\n0 1 0\n3 0 1 2\n";
+  try {
+    read_mesh_from_buffer(off, MeshFormat::Off, "big.off");
+    FAIL() << "accepted a coordinate beyond 1e30";
+  } catch (const InvalidMeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.off:4: vertex 1 has a coordinate beyond"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DualGraph, NotchedBoxHasExactlyTheInnerCornerConcave) {
   for (int sub : {1, 3}) {
     const TriangleMesh box = make_notched_box(sub);

@@ -43,7 +43,9 @@ std::string outcome(const std::string& target, const std::string& path) {
     }
   } catch (const Error& e) {
     const std::string m = e.what();
-    return m.rfind(path, 0) == 0 ? m.substr(path.size()) : m;
+    std::string after = m.rfind(path, 0) == 0 ? m.substr(path.size()) : m;
+    if (after.rfind(": ", 0) == 0) after.erase(0, 2);
+    return after;
   }
   return "ok";
 }
@@ -57,7 +59,12 @@ TEST(FuzzRegressions, EveryFindingHasItsExpectedOutcome) {
     const auto t1 = line.find('\t'), t2 = line.find('\t', t1 + 1);
     ASSERT_NE(t2, std::string::npos) << line;
     const std::string target = line.substr(0, t1), file = line.substr(t1 + 1, t2 - t1 - 1), expected = line.substr(t2 + 1);
-    EXPECT_EQ(outcome(target, dir + "/" + target + "/" + file), expected) << target << "/" << file;
+    const std::string actual = outcome(target, dir + "/" + target + "/" + file);
+    if (!expected.empty() && expected.back() == '*') {  // a prefix: the rest echoes the input
+      EXPECT_EQ(actual.substr(0, expected.size() - 1), expected.substr(0, expected.size() - 1)) << target << "/" << file;
+    } else {
+      EXPECT_EQ(actual, expected) << target << "/" << file;
+    }
     ++cases;
   }
   EXPECT_GE(cases, 2);

@@ -20,7 +20,8 @@ namespace randcuts {
 namespace {
 
 struct DeformArgs {
-  std::string mesh, handles, output, limb, pf_csv, segments, json, write_handles;
+  std::string mesh, handles, output, limb, pf_csv, segments, write_handles;
+  MetaArgs meta;
   std::string weights = "pf", solver = "lri";
   StiffnessOptions stiffness;
   LimbHandleOptions limb_options;
@@ -126,7 +127,7 @@ void run(const DeformArgs& a, const Registry& registry) {
     std::cerr << "mean non-rigidity of the " << list.size() << " segments in the region: "
               << (list.empty() ? 0.0 : sum / list.size()) << "\n";
   }
-  if (!a.json.empty()) {
+  if (const std::string meta_path = a.meta.path(); !meta_path.empty()) {
     Json j = provenance_json(command_line(), registry);
     j["command"] = "deform";
     j["input"] = mesh_json(m);
@@ -141,8 +142,8 @@ void run(const DeformArgs& a, const Registry& registry) {
     j["timings_seconds"] = timing;
     j["timings_seconds"]["total"] = seconds_since(t0);
     if (!segments.empty()) j["segments"] = {{"path", segments}, {"non_rigidity", rigidity}};
-    write_json_file(a.json, j);
-    outputs.emplace_back("run metadata", a.json);
+    write_json_file(meta_path, j);
+    outputs.emplace_back("run metadata", meta_path);
   }
   std::cerr << a.mesh << ": " << with_commas(roles.free_count) << " free vertices deformed ("
             << (a.solver == "lri" ? to_string(stiffness.mode) + " weights" : std::string("ARAP")) << ")\n";
@@ -175,7 +176,7 @@ void add_deform_command(CLI::App& app, Registry& registry) {
   cmd->add_flag("--normalize-pf", a->stiffness.normalize, "divide the partition function by its largest value first");
   cmd->add_option("--pf", a->pf_csv, "read the partition function (CSV v0,v1,value) instead of computing it");
   cmd->add_option("--segments", a->segments, "report each segment's non-rigidity in the region (.seg; default: --limb's)");
-  cmd->add_option("--json", a->json, "write run metadata JSON");
+  add_meta_option(*cmd, a->meta);
   add_method_options(*cmd, a->method);
   add_sampling_options(*cmd, a->sampling);
   add_graph_options(*cmd, a->graph);

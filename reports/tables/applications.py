@@ -16,6 +16,7 @@ from collections import defaultdict
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from rclib import meshio  # noqa: E402
+from rclib.atomic import write_text  # noqa: E402
 from rclib.tables import latex_table, markdown_table, provenance_line  # noqa: E402
 
 METHODS = ("uniform", "pf", "pf-normalized", "pf-strong", "arap")
@@ -142,12 +143,10 @@ def main(argv=None):
                 markdown_table(h, b), ""]
     if len(out) == 2:
         out.append("No registration or deformation results in " + a.dir)
-    with open(a.output, "w") as f:
-        f.write("\n".join(out) + "\n")
+    write_text(a.output, "\n".join(out) + "\n")
     print(f"table: {a.output}")
     if a.latex:
-        with open(a.latex, "w") as f:
-            f.write("\n\n".join(tex) + "\n")
+        write_text(a.latex, "\n\n".join(tex) + "\n")
         print(f"table: {a.latex}")
 
 
