@@ -1,5 +1,7 @@
 #include "algorithms/bk_max_flow.h"
 
+#include "algorithms/errors.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -102,7 +104,7 @@ int BoykovKolmogorovFlow::grow(int u) {
   return -1;
 }
 
-int64_t BoykovKolmogorovFlow::solve(const std::vector<int64_t>& capacity, int s, int t) {
+int64_t BoykovKolmogorovFlow::solve(const std::vector<int64_t>& capacity, int s, int t, const InitialFlowTrees* trees) {
   const int n = graph_.num_nodes();
   const int m = static_cast<int>(arc_.size());
   const int* incident_arc = graph_.incident_arc.data();
@@ -122,7 +124,31 @@ int64_t BoykovKolmogorovFlow::solve(const std::vector<int64_t>& capacity, int s,
     nt.parent = kTerminal;
     nt.is_sink = terminal == t;
     nt.dist = 1;
-    set_active(terminal);
+    if (!trees) set_active(terminal);
+  }
+  if (trees) {
+    const signed char* tree = trees->tree.data();
+    for (int u = 0; u < n; ++u) {
+      if (tree[u] == 0 || u == s || u == t) continue;
+      Node& nu = node_[u];
+      const int k = trees->parent_incidence[u];
+      if (k < 0 || k >= m || arc_[k].head != u) {
+        throw InvalidArgumentError("BoykovKolmogorovFlow: initial tree parent incidence does not lead to its node");
+      }
+      nu.parent = arc_[k].sister;
+      nu.is_sink = tree[u] == 2;
+      nu.dist = trees->depth[u] + 1;
+    }
+    // Tree nodes next to a node outside their tree are where growth resumes.
+    for (int u = 0; u < n; ++u) {
+      if (tree[u] == 0) continue;
+      for (int k = node_[u].first; k < node_[u + 1].first; ++k) {
+        if (tree[arc_[k].head] != tree[u]) {
+          set_active(u);
+          break;
+        }
+      }
+    }
   }
 
   int current = -1;

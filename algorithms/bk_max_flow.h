@@ -6,6 +6,7 @@
 #pragma once
 
 #include "algorithms/dual_graph.h"
+#include "algorithms/max_flow.h"
 
 #include <cstdint>
 #include <vector>
@@ -16,8 +17,12 @@ class BoykovKolmogorovFlow {
  public:
   explicit BoykovKolmogorovFlow(const DualGraph& graph);
 
-  // Max flow from s to t with one capacity per undirected arc.
-  int64_t solve(const std::vector<int64_t>& capacity, int s, int t);
+  // Max flow from s to t with one capacity per undirected arc. With `trees`,
+  // the search trees start as given (see InitialFlowTrees) rather than as
+  // the two terminals alone: the trees of the seeds' shortest paths already
+  // meet near where the cut usually lies, which saves most of the growth
+  // and many of the orphans.
+  int64_t solve(const std::vector<int64_t>& capacity, int s, int t, const InitialFlowTrees* trees = nullptr);
 
   // After solve(): 1 for the nodes of the final source tree, which are exactly
   // the nodes reachable from s in the residual network (the minimal source side).

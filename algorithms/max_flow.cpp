@@ -115,7 +115,8 @@ MinCutSolver::MinCutSolver(const DualGraph& graph, MaxFlowAlgorithm algorithm)
 MinCutSolver::~MinCutSolver() = default;
 MaxFlowAlgorithm MinCutSolver::algorithm() const { return impl_->algorithm; }
 
-int64_t MinCutSolver::solve(const std::vector<int64_t>& capacity, int s, int t, std::vector<char>& source_side) {
+int64_t MinCutSolver::solve(const std::vector<int64_t>& capacity, int s, int t, std::vector<char>& source_side,
+                            const InitialFlowTrees* trees) {
   Impl& m = *impl_;
   const DualGraph& g = m.graph;
   if (static_cast<int>(capacity.size()) != g.num_arcs()) {
@@ -125,7 +126,7 @@ int64_t MinCutSolver::solve(const std::vector<int64_t>& capacity, int s, int t, 
     throw InvalidArgumentError("MinCutSolver: source and sink must be two distinct nodes");
   }
   if (m.csr_bk) {
-    const int64_t flow = m.csr_bk->solve(capacity, s, t);
+    const int64_t flow = m.csr_bk->solve(capacity, s, t, trees);
     m.csr_bk->source_side(source_side);  // its source tree is the residual reachability set
     return flow;
   }

@@ -25,6 +25,18 @@ std::string to_string(MaxFlowAlgorithm algorithm);
 // Names accepted by parse_max_flow_algorithm, default first.
 std::vector<std::string> max_flow_algorithm_names();
 
+// Search trees a max-flow may start from instead of the two terminals
+// (used by the Boykov-Kolmogorov back end, ignored by the others; the cut is
+// the same either way, only the work differs). tree[u]: 1 = source tree,
+// 2 = sink tree, 0 = free; parent_incidence[u]: the incidence (CSR index, at
+// u's parent) of the arc from u's parent to u, an arc of positive capacity
+// whose other end is in the same tree; depth[u]: arcs from u to its terminal.
+struct InitialFlowTrees {
+  std::vector<signed char> tree;
+  std::vector<int> parent_incidence;
+  std::vector<int> depth;
+};
+
 // A flow network with the topology of one dual graph (each arc is an
 // undirected edge), built once and solved many times with new capacities.
 class MinCutSolver {
@@ -37,7 +49,9 @@ class MinCutSolver {
   // Solves with one non-negative capacity per arc. Returns the max-flow value
   // (= min-cut capacity); `source_side[u]` is 1 for nodes reachable from s in
   // the residual network (the minimal source side), else 0.
-  int64_t solve(const std::vector<int64_t>& capacity, int s, int t, std::vector<char>& source_side);
+  // `trees` (optional) are initial search trees, see InitialFlowTrees.
+  int64_t solve(const std::vector<int64_t>& capacity, int s, int t, std::vector<char>& source_side,
+                const InitialFlowTrees* trees = nullptr);
 
   MaxFlowAlgorithm algorithm() const;
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace randcuts {
 
@@ -36,6 +37,72 @@ double mincut_distance_penalty(double d, double s) {
   return high + (1.0 - high) * (d - s) / (2.0 * s);
 }
 
+namespace {
+
+// std::llround for x in [0, 2^62): x - trunc(x) is exact, so this rounds half
+// away from zero exactly as llround does, without the library call.
+inline int64_t round_nonnegative(double x) {
+  const int64_t whole = static_cast<int64_t>(x);
+  return whole + (x - static_cast<double>(whole) >= 0.5 ? 1 : 0);
+}
+
+// Adds to `trees` as tree `which` the part of a search's shortest-path tree
+// whose nodes are closer to its own seed than to the other (`own`, `other`:
+// the two distance fields), along arcs of positive capacity: a node belongs
+// if it qualifies and its parent belongs. Parents nearly always come before
+// their children in the expansion order; the rare exceptions are resolved by
+// walking up. `decided` (per node, scratch) marks nodes settled in this call
+// with `stamp`; `pending` is scratch.
+void add_search_tree(const DualGraph& graph, const BoundedSearch& search, const std::vector<double>& own,
+                     const std::vector<double>& other, const std::vector<int64_t>& capacity, signed char which,
+                     InitialFlowTrees& trees, std::vector<int>& decided, int stamp, std::vector<int>& pending) {
+  const int* parent_incidence = search.parent_incidence().data();
+  const int* incident_arc = graph.incident_arc.data();
+  signed char* tree = trees.tree.data();
+  int* depth = trees.depth.data();
+  int* mark = decided.data();
+  const double* a = own.data();
+  const double* b = other.data();
+  const int64_t* cap = capacity.data();
+  const int* parent = search.parent().data();
+  // Whether u can hang below its search parent (not whether the parent is in the tree).
+  auto qualifies = [&](int u) {
+    const int k = parent_incidence[u];
+    return k >= 0 && a[u] < b[u] && cap[incident_arc[k]] > 0;
+  };
+  auto join = [&](int u) {
+    tree[u] = which;
+    trees.parent_incidence[u] = parent_incidence[u];
+    depth[u] = depth[parent[u]] + 1;
+  };
+  for (int u : search.expanded()) {
+    if (tree[u] != 0 || mark[u] == stamp) continue;
+    mark[u] = stamp;
+    if (!qualifies(u)) continue;
+    const int p = parent[u];
+    if (tree[p] == which) {  // the usual case: the parent was decided first
+      join(u);
+      continue;
+    }
+    if (tree[p] != 0 || mark[p] == stamp) continue;  // the parent is out, so is u
+    // The parent comes later in the order: decide the chain above u first.
+    pending.assign(1, u);
+    int top = p;
+    while (tree[top] == 0 && mark[top] != stamp) {
+      mark[top] = stamp;
+      if (!qualifies(top)) break;
+      pending.push_back(top);
+      top = parent[top];
+    }
+    // pending = u, p, ... up to the last node that qualifies; its parent decides the chain.
+    const int root = parent[pending.back()];
+    if (tree[root] != which) continue;
+    for (auto it = pending.rbegin(); it != pending.rend(); ++it) join(*it);
+  }
+}
+
+}  // namespace
+
 void MinCutSegmenter::prepare(const DualGraph& graph) {
   prepared_ = &graph;
   solver_ = std::make_unique<MinCutSolver>(graph, options_.max_flow);
@@ -56,14 +123,18 @@ void MinCutSegmenter::prepare(const DualGraph& graph) {
   }
   capacity_.assign(graph.num_arcs(), 0);
   capacity_real_.assign(graph.num_arcs(), 0.0);
+  search_s_.prepare(graph, graph.incident_traversal_cost);
+  search_t_.prepare(graph, graph.incident_traversal_cost);
 }
 
 Segmentation MinCutSegmenter::sample(const DualGraph& graph, Rng& rng) {
   if (prepared_ != &graph) prepare(graph);
   Segmentation out;
-  out.labels.assign(graph.num_nodes(), 0);
-  out.num_segments = 1;
-  if (eligible_.empty()) return out;  // no component with two faces: nothing to cut
+  if (eligible_.empty()) {  // no component with two faces: nothing to cut
+    out.labels.assign(graph.num_nodes(), 0);
+    out.num_segments = 1;
+    return out;
+  }
 
   const int s = eligible_[uniform_index(rng, eligible_.size())];
   const int comp = graph.component[s];
@@ -80,65 +151,94 @@ Segmentation MinCutSegmenter::sample(const DualGraph& graph, Rng& rng) {
   // W = 1 exactly as a full search would give them.
   const double ramp_end = 3.0 * size;
   const double factor = ramp_end < 0.5 ? 1.0 + ramp_end / (1.0 - 2.0 * ramp_end) : kUnreachable;
-  const int sources_s[1] = {s};
-  const int sources_t[1] = {t};
   SearchLimit limit_s;
   limit_s.target = t;
   limit_s.target_factor = factor;
-  paths_.run(graph, graph.incident_traversal_cost, sources_s, dist_s_, nullptr, nullptr, {}, limit_s);
+  search_s_.run(graph, graph.incident_traversal_cost, s, dist_s_, limit_s);
   SearchLimit limit_t;
   limit_t.max_distance = factor * dist_s_[t];
-  paths_.run(graph, graph.incident_traversal_cost, sources_t, dist_t_, nullptr, nullptr, {}, limit_t);
+  search_t_.run(graph, graph.incident_traversal_cost, t, dist_t_, limit_t);
   const double radius = limit_t.max_distance;
 
   // Capacities of the arcs of this component; all others stay 0.
-  auto for_each_arc = [&](auto&& fn) {
-    if (component_arcs_.empty()) {
-      for (int a = 0; a < graph.num_arcs(); ++a) fn(a);
-    } else {
-      for (int a : component_arcs_[comp]) fn(a);
-    }
-  };
+  const int* arc_list = component_arcs_.empty() ? nullptr : component_arcs_[comp].data();
+  const int arc_count = arc_list ? static_cast<int>(component_arcs_[comp].size()) : graph.num_arcs();
+  const double* ds = dist_s_.data();
+  const double* dt = dist_t_.data();
+  const double* cut_cost = graph.cut_cost.data();
+  const std::array<int, 2>* ends = graph.arc_nodes.data();
+  double* real = capacity_real_.data();
   double max_capacity = 0.0;
-  for_each_arc([&](int a) {
-    const int u = graph.arc_nodes[a][0], v = graph.arc_nodes[a][1];
-    const double da = std::min(dist_s_[u], dist_s_[v]);
-    const double db = std::min(dist_t_[u], dist_t_[v]);
-    double penalty = 1.0;
+  for (int i = 0; i < arc_count; ++i) {
+    const int a = arc_list ? arc_list[i] : i;
+    const int u = ends[a][0], v = ends[a][1];
+    const double da = std::min(ds[u], ds[v]);
+    const double db = std::min(dt[u], dt[v]);
+    double c = cut_cost[a];
     if (da <= radius && db <= radius) {
       const double sum = da + db;
-      penalty = mincut_distance_penalty(sum > 0 ? std::min(da, db) / sum : 0.0, size);
+      c *= mincut_distance_penalty(sum > 0 ? std::min(da, db) / sum : 0.0, size);
     }
-    double c = graph.cut_cost[a] * penalty;
     if (options_.weight_noise > 0) c *= std::exp(options_.weight_noise * standard_normal(rng));
-    capacity_real_[a] = c;
+    real[a] = c;
     max_capacity = std::max(max_capacity, c);
-  });
+  }
   // Quantize to integers: 2^36 units for the largest capacity leaves headroom
   // for the sum over ~10^7 arcs in int64.
   const double scale = max_capacity > 0 ? 68719476736.0 / max_capacity : 0.0;
-  std::fill(capacity_.begin(), capacity_.end(), 0);
-  for_each_arc([&](int a) { capacity_[a] = std::llround(capacity_real_[a] * scale); });
+  int64_t* capacity = capacity_.data();
+  if (arc_list) std::fill(capacity_.begin(), capacity_.end(), 0);
+  for (int i = 0; i < arc_count; ++i) {
+    const int a = arc_list ? arc_list[i] : i;
+    capacity[a] = round_nonnegative(real[a] * scale);
+  }
 
-  last_flow_ = solver_->solve(capacity_, s, t, source_side_);
+  // The max-flow starts from the two searches' trees, split where the seeds
+  // are equally far (see BoykovKolmogorovFlow::solve).
+  const InitialFlowTrees* trees = nullptr;
+  if (options_.max_flow == MaxFlowAlgorithm::BoykovKolmogorov) {
+    const int n = graph.num_nodes();
+    trees_.tree.assign(n, 0);
+    trees_.parent_incidence.resize(n);
+    trees_.depth.resize(n);
+    decided_.resize(n, 0);
+    if (stamp_ > std::numeric_limits<int>::max() - 2) {
+      std::fill(decided_.begin(), decided_.end(), 0);
+      stamp_ = 0;
+    }
+    trees_.tree[s] = 1;
+    trees_.tree[t] = 2;
+    trees_.depth[s] = trees_.depth[t] = 0;
+    add_search_tree(graph, search_s_, dist_s_, dist_t_, capacity_, 1, trees_, decided_, ++stamp_, pending_);
+    add_search_tree(graph, search_t_, dist_t_, dist_s_, capacity_, 2, trees_, decided_, ++stamp_, pending_);
+    trees = &trees_;
+  }
+  last_flow_ = solver_->solve(capacity_, s, t, source_side_, trees);
 
+  out.labels.assign(graph.num_nodes(), 1);
   double area_source = 0.0;
   for (int u : nodes) {
-    out.labels[u] = source_side_[u] ? 0 : 1;
-    if (source_side_[u]) area_source += graph.node_area[u];
-  }
-  for (int u = 0; u < graph.num_nodes(); ++u) {
-    if (graph.component[u] != comp) out.labels[u] = 1;
+    if (source_side_[u]) {
+      out.labels[u] = 0;
+      area_source += graph.node_area[u];
+    }
   }
   out.num_segments = 2;
   double cut = 0.0;
-  for_each_arc([&](int a) {
-    if (out.labels[graph.arc_nodes[a][0]] != out.labels[graph.arc_nodes[a][1]]) cut += graph.cut_cost[a];
-  });
+  std::vector<int> cut_arcs;
+  const char* side = source_side_.data();
+  for (int i = 0; i < arc_count; ++i) {
+    const int a = arc_list ? arc_list[i] : i;
+    if (side[ends[a][0]] != side[ends[a][1]]) {
+      cut += cut_cost[a];
+      cut_arcs.push_back(a);
+    }
+  }
   const double area_sink = component_area_[comp] - area_source;
   double j = 0.0;
   if (cut > 0) j = cut / std::max(area_source, 1e-300) + cut / std::max(area_sink, 1e-300);
   out.score = j * std::sqrt(graph.total_area);
+  out.cut_arcs = std::move(cut_arcs);
   return out;
 }
 

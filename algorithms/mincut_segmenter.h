@@ -48,10 +48,13 @@ class MinCutSegmenter final : public Segmenter {
   std::vector<std::vector<int>> component_nodes_;
   std::vector<std::vector<int>> component_arcs_;    // empty when the graph is connected
   std::vector<double> component_area_;
-  ShortestPaths paths_;
+  BoundedSearch search_s_, search_t_;
   std::vector<double> dist_s_, dist_t_, capacity_real_;
   std::vector<int64_t> capacity_;
   std::vector<char> source_side_;
+  InitialFlowTrees trees_;
+  std::vector<int> pending_, decided_;
+  int stamp_ = 0;
   int64_t last_flow_ = 0;
 };
 

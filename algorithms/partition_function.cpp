@@ -96,7 +96,7 @@ PartitionResult compute_partition_function(const DualGraph& graph, const Segment
           Rng rng(derive_seed(options.seed, static_cast<uint64_t>(i)));
           Segmentation seg = workers[worker]->sample(graph, rng);
           CutSample& s = samples[static_cast<size_t>(i)];
-          s.cut_arcs = cut_arcs(graph, seg.labels);
+          s.cut_arcs = seg.cut_arcs ? std::move(*seg.cut_arcs) : cut_arcs(graph, seg.labels);
           s.score = seg.score;
           s.num_segments = seg.num_segments;
         },

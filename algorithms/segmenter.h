@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace randcuts {
@@ -18,6 +19,10 @@ struct Segmentation {
   // Quality of the sample; lower is better. Every built-in segmenter reports
   // its area-normalized cut cost made scale-free (see normalized_cut_score).
   double score = 0.0;
+  // The arcs whose two nodes have different labels, ascending, if the
+  // segmenter has them at hand (saves the partition function a pass over
+  // all arcs); must then equal cut_arcs(graph, labels).
+  std::optional<std::vector<int>> cut_arcs;
 };
 
 // A randomized method that, given the dual graph and a seeded generator,

@@ -133,3 +133,141 @@ void ShortestPaths::run(const DualGraph& graph, std::span<const double> incidenc
 }
 
 }  // namespace randcuts
+
+namespace randcuts {
+
+void BoundedSearch::prepare(const DualGraph& graph, std::span<const double> incidence_cost) {
+  std::vector<double> positive;
+  positive.reserve(incidence_cost.size());
+  for (double c : incidence_cost) {
+    if (c > 0 && c < kUnreachable) positive.push_back(c);
+  }
+  double width = 0;
+  if (!positive.empty()) {
+    const auto middle = positive.begin() + static_cast<std::ptrdiff_t>(positive.size() / 2);
+    std::nth_element(positive.begin(), middle, positive.end());
+    width = 0.75 * *middle;
+  }
+  // Width 0 (no positive cost) puts everything in one bucket: still exact.
+  inverse_width_ = width > 0 ? 1.0 / width : 0.0;
+  const int n = graph.num_nodes();
+  bucket_.assign(kWindow, {});
+  queued_in_.assign(n, -1);
+  parent_incidence_.assign(n, -1);
+  parent_.assign(n, -1);
+}
+
+void BoundedSearch::run(const DualGraph& graph, std::span<const double> incidence_cost, int source,
+                        std::vector<double>& dist, const SearchLimit& limit) {
+  const int n = graph.num_nodes();
+  if (incidence_cost.size() != graph.incident_arc.size()) {
+    throw InvalidArgumentError("BoundedSearch: expected one cost per incidence");
+  }
+  if (source < 0 || source >= n) throw InvalidArgumentError("BoundedSearch: source out of range");
+  if (static_cast<int>(queued_in_.size()) != n) prepare(graph, incidence_cost);
+  dist.assign(n, kUnreachable);
+  touched_.clear();
+  expanded_.clear();
+
+  constexpr int64_t kMask = kWindow - 1;
+  constexpr double kLastIndex = 4e18;
+  double bound = limit.max_distance;
+  const int target = limit.target;
+  const double factor = limit.target_factor;
+  const double inverse_width = inverse_width_;
+  double* key = dist.data();
+  int64_t* queued = queued_in_.data();
+  int* parent_incidence = parent_incidence_.data();
+  int* parent = parent_.data();
+  const int* offsets = graph.offsets.data();
+  const int* nbr = graph.neighbor.data();
+  const double* cost = incidence_cost.data();
+  int64_t current = 0, in_window = 0;
+  auto index_of = [&](double k) -> int64_t {
+    const double x = k * inverse_width;
+    return x < kLastIndex ? static_cast<int64_t>(x) : static_cast<int64_t>(kLastIndex);
+  };
+  auto push = [&](int v, double k) {
+    int64_t index = index_of(k);
+    if (index < current) index = current;
+    if (queued[v] == index) return;  // already waiting in that bucket
+    queued[v] = index;  // an older entry elsewhere becomes stale
+    if (index - current < kWindow) {
+      bucket_[index & kMask].push_back(v);
+      ++in_window;
+    } else {
+      overflow_.push_back(v);
+    }
+  };
+  // Moves the overflow entries that now fall inside the window into it.
+  auto take_in_overflow = [&] {
+    size_t keep = 0;
+    for (int v : overflow_) {
+      const int64_t index = queued[v];
+      if (index < 0) continue;  // expanded meanwhile
+      if (index - current < kWindow) {
+        bucket_[index & kMask].push_back(v);
+        ++in_window;
+      } else {
+        overflow_[keep++] = v;
+      }
+    }
+    overflow_.resize(keep);
+  };
+
+  key[source] = 0;
+  parent_incidence[source] = -1;
+  parent[source] = -1;
+  touched_.push_back(source);
+  push(source, 0);
+  for (;;) {
+    std::vector<int>& b = bucket_[current & kMask];
+    while (!b.empty()) {
+      const int u = b.back();
+      b.pop_back();
+      --in_window;
+      if (queued[u] != current) continue;  // stale: the node was queued again lower, or expanded
+      queued[u] = -1;
+      const double d = key[u];
+      if (d > bound) continue;
+      expanded_.push_back(u);
+      if (u == target) bound = std::min(bound, factor * d);
+      for (int k = offsets[u]; k < offsets[u + 1]; ++k) {
+        const int v = nbr[k];
+        const double nd = d + cost[k];
+        if (nd < key[v]) {
+          if (key[v] == kUnreachable) touched_.push_back(v);
+          key[v] = nd;
+          parent_incidence[v] = k;
+          parent[v] = u;
+          if (nd <= bound) push(v, nd);
+        }
+      }
+    }
+    if (in_window == 0) {  // only far entries left: jump to the nearest
+      int64_t next = -1;
+      for (int v : overflow_) {
+        if (queued[v] >= 0 && (next < 0 || queued[v] < next)) next = queued[v];
+      }
+      if (next < 0) break;
+      current = next;
+      take_in_overflow();
+    } else {
+      ++current;
+      if ((current & kMask) == 0 && !overflow_.empty()) take_in_overflow();
+    }
+    // Entries left have index >= current; rounding is monotone, so a key
+    // within the bound has index <= index_of(bound).
+    if (current > index_of(bound)) break;
+  }
+  // Leave no entry behind for the next run.
+  for (auto& bucket : bucket_) bucket.clear();
+  overflow_.clear();
+  for (int v : touched_) {
+    queued[v] = -1;
+    if (key[v] > bound) key[v] = kUnreachable;
+  }
+  bound_ = bound;
+}
+
+}  // namespace randcuts

@@ -52,4 +52,48 @@ class ShortestPaths {
   int settled_ = 0;
 };
 
+// Single-source distances within a bound, for the min-cut seeds: the same
+// values as ShortestPaths::run with the same SearchLimit, bit for bit, at
+// about half the instructions.
+//
+// Label-correcting search on a bucket queue (Dial's buckets of width `delta`;
+// within a bucket nodes are taken in any order, and a node whose distance
+// improves after it was expanded is expanded again). It ends at the fixed
+// point dist(v) = min over neighbours u of fl(dist(u) + cost(u, v)), which is
+// also what Dijkstra computes: since fl(x + c) is monotone in x, both equal
+// the minimum over all paths of the path's left-to-right floating-point sum,
+// so the order of expansion does not change a single bit. With delta below
+// most arc costs re-expansions are rare (< 1% on the benchmark meshes).
+class BoundedSearch {
+ public:
+  // Bucket width from the graph's costs: 3/4 of the median incidence cost.
+  void prepare(const DualGraph& graph, std::span<const double> incidence_cost);
+
+  // dist[u] = distance from `source` if <= the bound, else kUnreachable; the
+  // bound is limit.max_distance, tightened to limit.target_factor * D once
+  // the distance D of limit.target is known (as ShortestPaths::run).
+  void run(const DualGraph& graph, std::span<const double> incidence_cost, int source, std::vector<double>& dist,
+           const SearchLimit& limit = {});
+
+  // For a node u with a finite distance (other entries are stale): the
+  // incidence (CSR index, at u's parent) of the arc by which a shortest path
+  // enters u, -1 for the source; and that parent.
+  const std::vector<int>& parent_incidence() const { return parent_incidence_; }
+  const std::vector<int>& parent() const { return parent_; }
+  // The bound in force at the end (the search radius).
+  double bound() const { return bound_; }
+  // Nodes expanded, in order (a node expanded twice appears twice; nodes
+  // expanded before the bound tightened may end beyond it).
+  const std::vector<int>& expanded() const { return expanded_; }
+
+ private:
+  static constexpr int kWindow = 512;  // buckets held at once (power of two)
+  double inverse_width_ = 0;
+  std::vector<std::vector<int>> bucket_;  // window slot -> nodes (entries may be stale)
+  std::vector<int> overflow_;             // entries beyond the window
+  std::vector<int64_t> queued_in_;        // bucket index of a node's live entry, -1 none
+  std::vector<int> parent_incidence_, parent_, touched_, expanded_;
+  double bound_ = kUnreachable;
+};
+
 }  // namespace randcuts
