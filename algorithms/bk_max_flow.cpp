@@ -32,23 +32,29 @@ BoykovKolmogorovFlow::BoykovKolmogorovFlow(const DualGraph& graph) : graph_(grap
       }
     }
   }
-  orphans_.assign(std::max(n, 1), 0);
+  size_t ring = 1;
+  while (ring < static_cast<size_t>(std::max(n, 1))) ring *= 2;
+  orphans_.assign(ring, 0);
+  orphan_mask_ = ring - 1;
+  path_.assign(std::max(n, 1), 0);
 }
 
+// The orphan ring holds at most n nodes (an orphan is queued once); its
+// capacity is a power of two so positions wrap with a mask.
 void BoykovKolmogorovFlow::push_orphan_front(int u) {
-  orphan_head_ = (orphan_head_ + orphans_.size() - 1) % orphans_.size();
+  orphan_head_ = (orphan_head_ - 1) & orphan_mask_;
   orphans_[orphan_head_] = u;
   ++orphan_size_;
 }
 
 void BoykovKolmogorovFlow::push_orphan_back(int u) {
-  orphans_[(orphan_head_ + orphan_size_) % orphans_.size()] = u;
+  orphans_[(orphan_head_ + orphan_size_) & orphan_mask_] = u;
   ++orphan_size_;
 }
 
 int BoykovKolmogorovFlow::pop_orphan() {
   const int u = orphans_[orphan_head_];
-  orphan_head_ = (orphan_head_ + 1) % orphans_.size();
+  orphan_head_ = (orphan_head_ + 1) & orphan_mask_;
   --orphan_size_;
   return u;
 }
@@ -140,14 +146,11 @@ int64_t BoykovKolmogorovFlow::solve(const std::vector<int64_t>& capacity, int s,
       nu.dist = trees->depth[u] + 1;
     }
     // Tree nodes next to a node outside their tree are where growth resumes.
-    for (int u = 0; u < n; ++u) {
-      if (tree[u] == 0) continue;
-      for (int k = node_[u].first; k < node_[u + 1].first; ++k) {
-        if (tree[arc_[k].head] != tree[u]) {
-          set_active(u);
-          break;
-        }
-      }
+    for (const auto& e : graph_.arc_nodes) {
+      const int u = e[0], v = e[1];
+      if (tree[u] == tree[v]) continue;
+      if (tree[u] != 0) set_active(u);
+      if (tree[v] != 0) set_active(v);
     }
   }
 
@@ -185,47 +188,49 @@ void BoykovKolmogorovFlow::source_side(std::vector<char>& side) const {
 }
 
 void BoykovKolmogorovFlow::augment(int middle) {
+  // The path's tree arcs (incidences from child to parent), walked once.
+  int* path = path_.data();  // sized n: a path visits each node at most once
+  int length = 0;
   int64_t b = arc_[middle].residual;
-  for (int v = owner_[middle];;) {
+  for (int v = owner_[middle];;) {  // source tree: flow runs parent -> v
     const int a = node_[v].parent;
     if (a == kTerminal) break;
     b = std::min(b, arc_[arc_[a].sister].residual);
+    path[length++] = a;
     v = arc_[a].head;
   }
-  for (int v = arc_[middle].head;;) {
+  const int source_part = length;
+  for (int v = arc_[middle].head;;) {  // sink tree: flow runs v -> parent
     const int a = node_[v].parent;
     if (a == kTerminal) break;
     b = std::min(b, arc_[a].residual);
+    path[length++] = a;
     v = arc_[a].head;
   }
   arc_[middle].residual -= b;
   arc_[arc_[middle].sister].residual += b;
-  for (int v = owner_[middle];;) {  // source tree: flow runs parent -> v
-    const int a = node_[v].parent;
-    if (a == kTerminal) break;
+  for (int i = 0; i < source_part; ++i) {
+    const int a = path[i];
     Arc& up = arc_[a];
     Arc& down = arc_[up.sister];
     up.residual += b;
     down.residual -= b;
-    const int next = up.head;
     if (down.residual == 0) {
+      const int v = owner_[a];
       node_[v].parent = kOrphan;
       push_orphan_front(v);
     }
-    v = next;
   }
-  for (int v = arc_[middle].head;;) {  // sink tree: flow runs v -> parent
-    const int a = node_[v].parent;
-    if (a == kTerminal) break;
+  for (int i = source_part; i < length; ++i) {
+    const int a = path[i];
     Arc& up = arc_[a];
     up.residual -= b;
     arc_[up.sister].residual += b;
-    const int next = up.head;
     if (up.residual == 0) {
+      const int v = owner_[a];
       node_[v].parent = kOrphan;
       push_orphan_front(v);
     }
-    v = next;
   }
 }
 

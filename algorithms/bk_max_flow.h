@@ -59,7 +59,8 @@ class BoykovKolmogorovFlow {
   std::vector<int> owner_;    // node owning each incidence
   int queue_first_ = -1, queue_last_ = -1;
   std::vector<int> orphans_;  // ring buffer of orphans
-  size_t orphan_head_ = 0, orphan_size_ = 0;
+  std::vector<int> path_;     // augment(): the path's tree incidences
+  size_t orphan_head_ = 0, orphan_size_ = 0, orphan_mask_ = 0;
   int time_ = 0;
   void push_orphan_front(int u);
   void push_orphan_back(int u);

@@ -155,6 +155,8 @@ void BoundedSearch::prepare(const DualGraph& graph, std::span<const double> inci
   queued_in_.assign(n, -1);
   parent_incidence_.assign(n, -1);
   parent_.assign(n, -1);
+  touched_.assign(n, 0);
+  expanded_.reserve(2 * static_cast<size_t>(n));
 }
 
 void BoundedSearch::run(const DualGraph& graph, std::span<const double> incidence_cost, int source,
@@ -166,8 +168,9 @@ void BoundedSearch::run(const DualGraph& graph, std::span<const double> incidenc
   if (source < 0 || source >= n) throw InvalidArgumentError("BoundedSearch: source out of range");
   if (static_cast<int>(queued_in_.size()) != n) prepare(graph, incidence_cost);
   dist.assign(n, kUnreachable);
-  touched_.clear();
   expanded_.clear();
+  int* touched = touched_.data();  // nodes given a distance, each once
+  int touched_count = 0;
 
   constexpr int64_t kMask = kWindow - 1;
   constexpr double kLastIndex = 4e18;
@@ -218,7 +221,7 @@ void BoundedSearch::run(const DualGraph& graph, std::span<const double> incidenc
   key[source] = 0;
   parent_incidence[source] = -1;
   parent[source] = -1;
-  touched_.push_back(source);
+  touched[touched_count++] = source;
   push(source, 0);
   for (;;) {
     std::vector<int>& b = bucket_[current & kMask];
@@ -232,11 +235,12 @@ void BoundedSearch::run(const DualGraph& graph, std::span<const double> incidenc
       if (d > bound) continue;
       expanded_.push_back(u);
       if (u == target) bound = std::min(bound, factor * d);
-      for (int k = offsets[u]; k < offsets[u + 1]; ++k) {
+      const int end = offsets[u + 1];  // hoisted: the int stores below could alias it
+      for (int k = offsets[u]; k < end; ++k) {
         const int v = nbr[k];
         const double nd = d + cost[k];
         if (nd < key[v]) {
-          if (key[v] == kUnreachable) touched_.push_back(v);
+          if (key[v] == kUnreachable) touched[touched_count++] = v;
           key[v] = nd;
           parent_incidence[v] = k;
           parent[v] = u;
@@ -263,7 +267,8 @@ void BoundedSearch::run(const DualGraph& graph, std::span<const double> incidenc
   // Leave no entry behind for the next run.
   for (auto& bucket : bucket_) bucket.clear();
   overflow_.clear();
-  for (int v : touched_) {
+  for (int i = 0; i < touched_count; ++i) {
+    const int v = touched[i];
     queued[v] = -1;
     if (key[v] > bound) key[v] = kUnreachable;
   }
