@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Figs. 10 and 11 analogues: partition functions along a ladder of meshes
-(noise levels or resolutions) above the experiment's stability curves.
+(noise levels or resolutions) above the experiment's stability curves
+(independent sampling seeds; dashed: the re-run baseline of each mesh).
 
   fig_ladder.py --panel LABEL MESH PF.csv [--panel ...] --csv EXPERIMENT.csv
                 --xlabel TEXT [--logx] -o OUT
@@ -30,9 +31,16 @@ def main(argv=None):
     for label, mesh, csv in a.panel:
         verts, faces = figures.load_mesh(mesh)
         images.append((label, figures.pf_panel(verts, faces, csv, up=up, size=(300, 260))))
+    # Main rows: the perturbed mesh sampled with an independent seed; the
+    # re-run baseline (same mesh, independent seed) is drawn as a dashed line.
     curves = defaultdict(lambda: defaultdict(list))
+    rerun = defaultdict(list)
     for r in meshio.read_csv_rows(a.csv):
-        if r["x"] and r["value"] and r["metric"] in ("pf_correlation", "rand_index"):
+        if not r["value"] or r["metric"] not in ("pf_correlation", "rand_index"):
+            continue
+        if r["setting"] == "rerun":
+            rerun[(r["metric"], r["mesh"], r["method"])].append(float(r["value"]))
+        elif r["x"] and not r["setting"].startswith("same-seed"):
             curves[(r["metric"], r["mesh"], r["method"])][float(r["x"])].append(float(r["value"]))
     plt = figures.mpl()
     n = len(images)
@@ -48,7 +56,10 @@ def main(argv=None):
             if m != metric:
                 continue
             xs = sorted(pts)
-            ax.plot(xs, [statistics.mean(pts[x]) for x in xs], "o-", ms=3, lw=1, label=f"{mesh} ({method})")
+            line, = ax.plot(xs, [statistics.mean(pts[x]) for x in xs], "o-", ms=3, lw=1, label=f"{mesh} ({method})")
+            base = rerun.get((m, mesh, method))
+            if base:
+                ax.axhline(statistics.mean(base), ls="--", lw=0.8, color=line.get_color())
         ax.set_xlabel(a.xlabel)
         ax.set_ylabel("partition-function correlation" if metric == "pf_correlation" else "1 - Rand Index vs reference")
         if a.logx:

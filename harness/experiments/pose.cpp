@@ -10,6 +10,7 @@
 #include "algorithms/metrics.h"
 
 #include <algorithm>
+#include <limits>
 #include <filesystem>
 #include <set>
 
@@ -84,7 +85,10 @@ Experiment pose_experiment() {
     plan.settings = {{"poses_per_animal", o.full ? "all" : "3"}, {"samples", samples}, {"top_cuts", top},
                      {"correlation", "Pearson over edges, weighted by the mean edge length over the poses"},
                      {"cut_agreement", "best Jaccard overlap of each top cut with the other pose's top cuts, "
-                                       "averaged both ways"}};
+                                       "averaged both ways"},
+                     {"seeds", "'A|B': pose B sampled with a seed independent of pose A's; 'same-seed A|B': one seed "
+                               "for both; 'rerun A': pose A against itself with the independent seed (the "
+                               "sampling-noise baseline)"}};
     plan.inputs["meshes"] = Json::array();
     if (!o.poses_dir.empty()) {
       for (const std::string animal : {"cat", "lion", "horse"}) {
@@ -96,13 +100,14 @@ Experiment pose_experiment() {
           std::string id = "pose|" + animal + "|" + m.label + "|" + std::to_string(samples) + "|" + std::to_string(o.seed);
           for (const auto& f : files) id += "|" + f;
           ExperimentUnit u;
-          u.key = id;
+          u.key = id + "|rerun-baseline";  // the seed stays that of `id`
           u.label = m.label + " on " + std::to_string(files.size()) + " " + animal + " poses";
           u.run = [=] {
             const uint64_t seed = unit_seed(o.seed, id);
+            const uint64_t rerun_seed = derive_seed(seed, 2000);  // an independent sampling seed
             std::vector<const PreparedMesh*> poses;
-            std::vector<PartitionResult> pf;
-            std::vector<std::vector<ConsistentCut>> cuts;
+            std::vector<PartitionResult> pf, pf_rerun;
+            std::vector<std::vector<ConsistentCut>> cuts, cuts_rerun;
             for (const auto& f : files) {
               const PreparedMesh& pm = prepared_mesh(f, 0);
               if (!poses.empty() && pm.graph.arc_vertices != poses.front()->graph.arc_vertices) {
@@ -111,18 +116,28 @@ Experiment pose_experiment() {
               poses.push_back(&pm);
               pf.push_back(partition_of(*o.registry, pm, m, samples, seed, o.threads));
               cuts.push_back(most_consistent_cuts(pm.graph, pf.back(), top));
+              pf_rerun.push_back(partition_of(*o.registry, pm, m, samples, rerun_seed, o.threads));
+              cuts_rerun.push_back(most_consistent_cuts(pm.graph, pf_rerun.back(), top));
             }
             std::vector<double> length(poses.front()->graph.num_arcs(), 0.0);
             for (const auto* p : poses)
               for (int a = 0; a < p->graph.num_arcs(); ++a) length[a] += p->graph.edge_length[a] / poses.size();
             std::vector<ExperimentRow> rows;
+            auto add = [&](const std::string& setting, double x, uint64_t row_seed, size_t i, size_t j, bool rerun_j) {
+              const PartitionResult& b = rerun_j ? pf_rerun[j] : pf[j];
+              const std::vector<ConsistentCut>& cb = rerun_j ? cuts_rerun[j] : cuts[j];
+              rows.push_back({animal, m.label, setting, x, row_seed, "pf_correlation",
+                              weighted_correlation(pf[i].value, b.value, length)});
+              rows.push_back({animal, m.label, setting, x, row_seed, "top_cut_agreement",
+                              cut_list_agreement(cuts[i], cb)});
+            };
             for (size_t i = 0; i < poses.size(); ++i) {
+              // The re-run baseline: the same pose with an independent seed.
+              add("rerun " + poses[i]->name, std::numeric_limits<double>::quiet_NaN(), rerun_seed, i, i, true);
               for (size_t j = i + 1; j < poses.size(); ++j) {
                 const std::string setting = poses[i]->name + "|" + poses[j]->name;
-                rows.push_back({animal, m.label, setting, double(i * 100 + j), seed, "pf_correlation",
-                                weighted_correlation(pf[i].value, pf[j].value, length)});
-                rows.push_back({animal, m.label, setting, double(i * 100 + j), seed, "top_cut_agreement",
-                                cut_list_agreement(cuts[i], cuts[j])});
+                add(setting, double(i * 100 + j), rerun_seed, i, j, true);           // independent seeds
+                add("same-seed " + setting, double(i * 100 + j), seed, i, j, false);  // one seed for both poses
               }
             }
             return rows;

@@ -6,6 +6,7 @@
 #include "algorithms/options.h"
 #include "harness/experiments/common.h"
 
+#include <limits>
 #include <set>
 
 namespace randcuts {
@@ -57,7 +58,10 @@ Experiment randomization_experiment() {
       for (const auto& [k, v] : s.overrides) ov[k] = v;
       labels.push_back({{"label", s.label}, {"method", s.method}, {"options", ov}});
     }
-    plan.settings = {{"settings", labels}, {"samples", samples}, {"noise_sigma", sigma}, {"noise_seeds", noise_seeds}};
+    plan.settings = {{"settings", labels}, {"samples", samples}, {"noise_sigma", sigma}, {"noise_seeds", noise_seeds},
+                     {"seeds", "noise and pose comparisons sample the second mesh with an independent seed; "
+                               "'same-seed ...' rows use one seed for both; 'rerun ...' rows compare a mesh with "
+                               "itself under the independent seed (the sampling-noise baseline)"}};
     std::vector<std::string> noise_meshes = {embedded_mesh("elephant.off")};
     if (!psb_mesh(o, 281).empty()) noise_meshes.push_back(psb_mesh(o, 281));  // the armadillo's symmetric chest
     plan.inputs["meshes"] = Json::array();
@@ -74,24 +78,29 @@ Experiment randomization_experiment() {
         const std::string key = "rand-noise|" + s.label + "|" + path + "|" + std::to_string(samples) + "|" +
                                 std::to_string(noise_seeds) + "|" + std::to_string(o.seed);
         ExperimentUnit u;
-        u.key = key;
+        u.key = key + "|rerun-baseline";  // the seed stays that of `key`
         u.label = s.label + ": noise on " + path;
         u.run = [=] {
           const PreparedMesh& clean = prepared_mesh(path, 2000);
           const uint64_t seed = unit_seed(o.seed, key);
           const PartitionResult pf0 = partition_of(*o.registry, clean, s, samples, seed, o.threads);
           std::vector<ExperimentRow> rows;
+          auto correlation = [&](const PartitionResult& pf) {
+            return weighted_correlation(pf.value, pf0.value, clean.graph.edge_length);
+          };
           for (int ns = 0; ns < noise_seeds; ++ns) {
             const uint64_t noise_seed = derive_seed(seed, 1000 + ns);
+            const uint64_t rerun_seed = derive_seed(seed, 2000 + ns);  // independent of `seed`
             auto noisy = prepared_from(clean.name, add_vertex_noise(clean.mesh, sigma, mean_edge_length(clean.graph), noise_seed));
-            const PartitionResult pf = partition_of(*o.registry, *noisy, s, samples, seed, o.threads);
             rows.push_back({clean.name, s.label, "noise sigma=0.1", sigma, noise_seed, "pf_correlation",
-                            weighted_correlation(pf.value, pf0.value, clean.graph.edge_length)});
+                            correlation(partition_of(*o.registry, *noisy, s, samples, rerun_seed, o.threads))});
+            rows.push_back({clean.name, s.label, "same-seed noise sigma=0.1", sigma, noise_seed, "pf_correlation",
+                            correlation(partition_of(*o.registry, *noisy, s, samples, seed, o.threads))});
+            // The re-run baseline: the clean mesh with the same independent seed.
+            rows.push_back({clean.name, s.label, "rerun", std::numeric_limits<double>::quiet_NaN(), rerun_seed,
+                            "pf_correlation",
+                            correlation(partition_of(*o.registry, clean, s, samples, rerun_seed, o.threads))});
           }
-          // Self-consistency: two independent runs on the clean mesh.
-          const PartitionResult again = partition_of(*o.registry, clean, s, samples, derive_seed(seed, 7), o.threads);
-          rows.push_back({clean.name, s.label, "rerun", std::numeric_limits<double>::quiet_NaN(), seed,
-                          "pf_correlation", weighted_correlation(again.value, pf0.value, clean.graph.edge_length)});
           return rows;
         };
         plan.units.push_back(std::move(u));
@@ -100,27 +109,35 @@ Experiment randomization_experiment() {
         std::string key = "rand-pose|" + s.label + "|" + std::to_string(samples) + "|" + std::to_string(o.seed);
         for (const auto& f : horse) key += "|" + f;
         ExperimentUnit u;
-        u.key = key;
+        u.key = key + "|rerun-baseline";
         u.label = s.label + ": horse poses";
         u.run = [=] {
           const uint64_t seed = unit_seed(o.seed, key);
-          std::vector<PartitionResult> pf;
-          std::vector<std::vector<ConsistentCut>> cuts;
+          const uint64_t rerun_seed = derive_seed(seed, 2000);
+          std::vector<PartitionResult> pf, pf_rerun;
+          std::vector<std::vector<ConsistentCut>> cuts, cuts_rerun;
           const DualGraph* g0 = nullptr;
           for (const auto& f : horse) {
             const PreparedMesh& pm = prepared_mesh(f, 0);
             g0 = g0 ? g0 : &pm.graph;
             pf.push_back(partition_of(*o.registry, pm, s, samples, seed, o.threads));
             cuts.push_back(most_consistent_cuts(pm.graph, pf.back(), top));
+            pf_rerun.push_back(partition_of(*o.registry, pm, s, samples, rerun_seed, o.threads));
+            cuts_rerun.push_back(most_consistent_cuts(pm.graph, pf_rerun.back(), top));
           }
           std::vector<ExperimentRow> rows;
+          auto add = [&](const std::string& setting, double x, uint64_t row_seed, size_t i, size_t j, bool rerun_j) {
+            rows.push_back({"horse", s.label, setting, x, row_seed, "pf_correlation",
+                            weighted_correlation(pf[i].value, (rerun_j ? pf_rerun : pf)[j].value, g0->edge_length)});
+            rows.push_back({"horse", s.label, setting, x, row_seed, "top_cut_agreement",
+                            cut_list_agreement(cuts[i], (rerun_j ? cuts_rerun : cuts)[j])});
+          };
           for (size_t i = 0; i < pf.size(); ++i) {
+            add("rerun pose " + std::to_string(i), std::numeric_limits<double>::quiet_NaN(), rerun_seed, i, i, true);
             for (size_t j = i + 1; j < pf.size(); ++j) {
               const std::string setting = "poses " + std::to_string(i) + "|" + std::to_string(j);
-              rows.push_back({"horse", s.label, setting, double(i * 100 + j), seed, "pf_correlation",
-                              weighted_correlation(pf[i].value, pf[j].value, g0->edge_length)});
-              rows.push_back({"horse", s.label, setting, double(i * 100 + j), seed, "top_cut_agreement",
-                              cut_list_agreement(cuts[i], cuts[j])});
+              add(setting, double(i * 100 + j), rerun_seed, i, j, true);
+              add("same-seed " + setting, double(i * 100 + j), seed, i, j, false);
             }
           }
           return rows;

@@ -9,10 +9,14 @@
 // both sides). The measure is the area-weighted Pearson correlation of the two
 // fields over those points: symmetric in the two meshes by construction.
 // Segmentations are compared on the finest mesh after closest-face transfer.
+// Each level is sampled with a seed independent of the finest mesh's, so the
+// finest level itself gives the re-run baseline; the same-seed comparison is
+// kept as its own setting.
 #include "algorithms/errors.h"
 #include "harness/experiments/common.h"
 #include "algorithms/metrics.h"
 
+#include <limits>
 #include <unordered_map>
 
 namespace randcuts {
@@ -84,7 +88,10 @@ Experiment tessellation_experiment() {
     const std::vector<MethodSetting> methods = method_settings(o, {"mincut"});
     plan.settings = {{"levels", levels}, {"samples", samples}, {"segments", k},
                      {"transfer", "edge fields max P(e) within r = 2 x coarser mean edge length, sampled at the "
-                                  "finest mesh's face centroids; area-weighted Pearson correlation"}};
+                                  "finest mesh's face centroids; area-weighted Pearson correlation"},
+                     {"seeds", "faces=N: the N-face mesh sampled with a seed independent of the finest mesh's "
+                               "(at the finest level: the re-run baseline, also as setting 'rerun'); "
+                               "'same-seed faces=N': with the finest mesh's seed"}};
     plan.inputs["meshes"] = Json::array();
     for (const auto& p : meshes) plan.inputs["meshes"].push_back(file_record(p));
     for (const auto& path : meshes) {
@@ -93,32 +100,48 @@ Experiment tessellation_experiment() {
           const std::string id = "tessellation|" + path + "|" + m.label + "|" + std::to_string(level) + "|" +
                                  std::to_string(k) + "|" + std::to_string(o.seed);
           ExperimentUnit u;
-          u.key = id;
+          u.key = id + "|rerun-baseline";
           u.label = m.label + " at " + std::to_string(level) + " faces";
           u.run = [=] {
             const uint64_t seed = unit_seed(o.seed, "tessellation|" + path + "|" + m.label);
+            const uint64_t rerun_seed = derive_seed(seed, 2000);  // an independent sampling seed
             const PreparedMesh& fine = mesh_with_faces(path, levels.front());
             const PreparedMesh& coarse = mesh_with_faces(path, level);
             const PartitionResult pf_fine = partition_of(*o.registry, fine, m, samples, seed, o.threads);
-            const PartitionResult pf = partition_of(*o.registry, coarse, m, samples, seed, o.threads);
-            const double r = 2.0 * std::max(mean_edge(fine), mean_edge(coarse));
-            const EdgeField field_fine(fine, pf_fine.value, r), field(coarse, pf.value, r);
-            std::vector<double> a(fine.graph.num_nodes()), b(fine.graph.num_nodes());
-            for (int u = 0; u < fine.graph.num_nodes(); ++u) {
-              a[u] = field_fine.at(fine.graph.node_centroid[u]);
-              b[u] = field.at(fine.graph.node_centroid[u]);
-            }
             const std::vector<int> seg_fine = segmentation_of(*o.registry, fine, m, k, samples, seed, o.threads);
-            const std::vector<int> seg = segmentation_of(*o.registry, coarse, m, k, samples, seed, o.threads);
-            const SegmentationMetrics sm =
-                compare_segmentations(MetricMesh(fine.mesh), transfer_labels(coarse, seg, fine), seg_fine);
-            const std::string setting = "faces=" + std::to_string(coarse.mesh.num_faces());
+            const double r = 2.0 * std::max(mean_edge(fine), mean_edge(coarse));
+            const EdgeField field_fine(fine, pf_fine.value, r);
+            std::vector<double> a(fine.graph.num_nodes()), b(fine.graph.num_nodes());
+            for (int u = 0; u < fine.graph.num_nodes(); ++u) a[u] = field_fine.at(fine.graph.node_centroid[u]);
             const double x = coarse.mesh.num_faces();
             std::vector<ExperimentRow> rows;
-            rows.push_back({fine.name, m.label, setting, x, seed, "pf_correlation",
-                            weighted_correlation(a, b, fine.graph.node_area)});
-            rows.push_back({fine.name, m.label, setting, x, seed, "rand_index", sm.rand_index});
-            rows.push_back({fine.name, m.label, setting, x, seed, "cut_discrepancy", sm.cut_discrepancy});
+            auto add = [&](const std::string& setting, double row_x, uint64_t row_seed) {
+              const PartitionResult pf = partition_of(*o.registry, coarse, m, samples, row_seed, o.threads);
+              const EdgeField field(coarse, pf.value, r);
+              for (int u = 0; u < fine.graph.num_nodes(); ++u) b[u] = field.at(fine.graph.node_centroid[u]);
+              const std::vector<int> seg = segmentation_of(*o.registry, coarse, m, k, samples, row_seed, o.threads);
+              const SegmentationMetrics sm =
+                  compare_segmentations(MetricMesh(fine.mesh), transfer_labels(coarse, seg, fine), seg_fine);
+              rows.push_back({fine.name, m.label, setting, row_x, row_seed, "pf_correlation",
+                              weighted_correlation(a, b, fine.graph.node_area)});
+              rows.push_back({fine.name, m.label, setting, row_x, row_seed, "rand_index", sm.rand_index});
+              rows.push_back({fine.name, m.label, setting, row_x, row_seed, "cut_discrepancy", sm.cut_discrepancy});
+            };
+            const std::string setting = "faces=" + std::to_string(coarse.mesh.num_faces());
+            // Each resolution sampled with an independent seed: at the finest
+            // level this is the re-run baseline (sampling noise alone).
+            add(setting, x, rerun_seed);
+            if (level == levels.front()) {
+              rows.push_back(rows[rows.size() - 3]);
+              rows.push_back(rows[rows.size() - 3]);
+              rows.push_back(rows[rows.size() - 3]);
+              for (size_t i = rows.size() - 3; i < rows.size(); ++i) {
+                rows[i].setting = "rerun";
+                rows[i].x = std::numeric_limits<double>::quiet_NaN();
+              }
+            } else {
+              add("same-seed " + setting, x, seed);  // the same seed as the finest mesh
+            }
             return rows;
           };
           plan.units.push_back(std::move(u));

@@ -68,20 +68,47 @@ def main(argv=None):
         rows = rows_of(a.dir, name)
         if not rows:
             continue
+        # Main rows: independent seeds; "same-seed ..." rows: one seed; "rerun": same mesh, independent seed.
         by = defaultdict(list)
+        rerun = defaultdict(list)
         xs = set()
         for r in rows:
-            if r["x"] and r["metric"] in ("pf_correlation", "rand_index") and value(r) is not None:
-                by[(r["mesh"], r["method"], r["metric"])].append((float(r["x"]), value(r)))
+            if r["metric"] not in ("pf_correlation", "rand_index") or value(r) is None:
+                continue
+            key = (r["mesh"], r["method"], r["metric"])
+            if r["setting"] == "rerun":
+                rerun[key].append(value(r))
+            elif r["x"]:
+                variant = "same" if r["setting"].startswith("same-seed") else "independent"
+                by[key + (variant,)].append((float(r["x"]), value(r)))
                 xs.add(float(r["x"]))
         xs = sorted(xs, reverse=(name == "tessellation"))
-        header = ["Mesh", "Method", "Measure"] + [f"{x:g}" for x in xs]
+        header = ["Mesh", "Method", "Measure", "Re-run"] + [f"{x:g}" for x in xs]
         body = []
-        for (mesh, method, metric), pts in sorted(by.items()):
-            body.append([mesh, method, "PF correlation" if metric == "pf_correlation" else "1 - RI vs reference"] +
-                        [fmt(mean([v for x2, v in pts if x2 == x])) for x in xs])
+        for mesh, method, metric in sorted({k[:3] for k in by}):
+            label = "PF correlation" if metric == "pf_correlation" else "1 - RI vs reference"
+            base = mean(rerun.get((mesh, method, metric), []))
+            indep = by.get((mesh, method, metric, "independent"), [])
+            same = by.get((mesh, method, metric, "same"), [])
+            at = lambda pts, x: mean([v for x2, v in pts if x2 == x])  # noqa: E731
+            body.append([mesh, method, label, fmt(base)] + [fmt(at(indep, x)) for x in xs])
+            if base is not None:
+                # Correlation as a fraction of the re-run's; for 1 - RI, the Rand Index (agreement) as a
+                # fraction of the re-run's, which stays defined when the re-run reproduces the segmentation.
+                agree = (lambda v: v) if metric == "pf_correlation" else (lambda v: 1 - v)
+                title = label + " / re-run" if metric == "pf_correlation" else "RI vs reference / re-run"
+                body.append([mesh, method, title, "1.000"] +
+                            [fmt(agree(at(indep, x)) / agree(base)) if at(indep, x) is not None and agree(base) else ""
+                             for x in xs])
+            if same:
+                body.append([mesh, method, label + ", same seed", ""] + [fmt(at(same, x)) for x in xs])
+        note = ("Columns: sigma (noise seeds averaged)." if name == "noise" else "Columns: face count.")
         out += [f"## {title}", "", provenance_line(os.path.join(a.dir, name + ".json")), "",
-                f"Columns: {xname}. Means over noise seeds." if name == "noise" else "Columns: face count.", "",
+                note + " Each perturbed mesh is sampled with a seed independent of the reference's; 'Re-run' is the "
+                "reference mesh sampled again with such a seed (sampling noise alone), and '/ re-run' the measure as a "
+                "fraction of it (1 = as stable as a re-run; for the segmentations the Rand Index, i.e. 1 - (1 - RI), is the "
+                "fraction). "
+                "'same seed' rows sample both meshes with one seed, which hides the sampling noise.", "",
                 markdown_table(header, body), ""]
         tex.append(latex_table(header, body, caption=title))
 
@@ -90,13 +117,29 @@ def main(argv=None):
         by = defaultdict(list)
         for r in pose:
             if r["metric"] in ("pf_correlation", "top_cut_agreement", "ri_vs_humans") and value(r) is not None:
-                key = r["mesh"] if r["metric"] != "ri_vs_humans" else r["setting"]
-                by[(key, r["method"], r["metric"])].append(value(r))
-        header = ["Pose set / class", "Method", "Measure", "Mean", "Min", "Max", "N"]
-        body = [[k, m, me, fmt(mean(v)), fmt(min(v)), fmt(max(v)), str(len(v))] for (k, m, me), v in sorted(by.items())]
+                if r["metric"] == "ri_vs_humans":
+                    key, variant = r["setting"], ""
+                elif r["setting"].startswith("rerun"):
+                    key, variant = r["mesh"], "rerun"
+                elif r["setting"].startswith("same-seed"):
+                    key, variant = r["mesh"], "same"
+                else:
+                    key, variant = r["mesh"], "independent"
+                by[(key, r["method"], r["metric"], variant)].append(value(r))
+        header = ["Pose set / class", "Method", "Measure", "Mean", "Min", "Max", "N", "Re-run", "Mean / re-run", "Same seed"]
+        body = []
+        for (k, m, me, variant), v in sorted(by.items()):
+            if variant not in ("", "independent"):
+                continue
+            base = mean(by.get((k, m, me, "rerun"), []))
+            same = mean(by.get((k, m, me, "same"), []))
+            body.append([k, m, me, fmt(mean(v)), fmt(min(v)), fmt(max(v)), str(len(v)), fmt(base),
+                         fmt(mean(v) / base) if base else "", fmt(same)])
         out += ["## Pose (paper Fig. 9)", "", provenance_line(os.path.join(a.dir, "pose.json")), "",
-                "Pose sets: pairwise partition-function correlation and top-5 cut agreement (Jaccard); "
-                "benchmark classes: 1 - Rand Index of each mesh against its humans.", "",
+                "Pose sets: pairwise partition-function correlation and top-5 cut agreement (Jaccard), the second pose "
+                "sampled with an independent seed; 'Re-run': each pose against itself with that seed, and the mean as a "
+                "fraction of it; 'Same seed': both poses with one seed. Benchmark classes: 1 - Rand Index of each mesh "
+                "against its humans.", "",
                 markdown_table(header, body), ""]
         tex.append(latex_table(header, body, caption="Pose stability"))
 
@@ -127,23 +170,40 @@ def main(argv=None):
         for r in rnd:
             if value(r) is None:
                 continue
-            if r["metric"] == "pf_correlation" and r["setting"].startswith("noise"):
-                by[(r["method"], f"noise {r['mesh']}")].append(value(r))
-            elif r["metric"] == "pf_correlation" and r["setting"] == "rerun":
+            same = r["setting"].startswith("same-seed")
+            setting = r["setting"][len("same-seed "):] if same else r["setting"]
+            tag = " same seed" if same else ""
+            if r["metric"] == "pf_correlation" and setting.startswith("noise"):
+                by[(r["method"], f"noise {r['mesh']}{tag}")].append(value(r))
+            elif r["metric"] == "pf_correlation" and setting == "rerun":
                 by[(r["method"], f"rerun {r['mesh']}")].append(value(r))
+            elif setting.startswith("rerun pose"):
+                by[(r["method"], "pose corr rerun" if r["metric"] == "pf_correlation" else "pose cuts rerun")].append(value(r))
             elif r["metric"] == "pf_correlation":
-                by[(r["method"], "pose corr")].append(value(r))
+                by[(r["method"], f"pose corr{tag}")].append(value(r))
             elif r["metric"] == "top_cut_agreement":
-                by[(r["method"], "pose cuts")].append(value(r))
+                by[(r["method"], f"pose cuts{tag}")].append(value(r))
             elif r["metric"] == "ri_vs_humans":
                 by[(r["method"], "benchmark RI")].append(value(r))
+        # Stability as a fraction of the re-run baseline.
+        for (method, col) in list(by):
+            if col.startswith("noise ") and not col.endswith("same seed"):
+                base = by.get((method, "rerun " + col[len("noise "):]))
+                if base and mean(base):
+                    by[(method, col + " / rerun")] = [mean(by[(method, col)]) / mean(base)]
+            if col in ("pose corr", "pose cuts"):
+                base = by.get((method, col + " rerun"))
+                if base and mean(base):
+                    by[(method, col + " / rerun")] = [mean(by[(method, col)]) / mean(base)]
         settings = sorted({k[0] for k in by})
         cols = sorted({k[1] for k in by})
         header = ["Setting"] + cols
         body = [[s] + [fmt(mean(by.get((s, c), [None]))) for c in cols] for s in settings]
         out += ["## Randomization strategies (paper sections 5, 8)", "", provenance_line(os.path.join(a.dir, "randomization.json")), "",
-                "Noise/rerun/pose: partition-function correlation (higher = more stable); pose cuts: top-5 cut agreement; "
-                "benchmark RI: 1 - Rand Index against humans (lower = better).", "",
+                "Noise/pose: partition-function correlation (higher = more stable), the perturbed mesh or second pose "
+                "sampled with an independent seed; rerun: the same mesh with that seed (sampling noise alone); "
+                "'/ rerun': the stability as a fraction of it; 'same seed': one seed for both; pose cuts: top-5 cut "
+                "agreement; benchmark RI: 1 - Rand Index against humans (lower = better).", "",
                 markdown_table(header, body), ""]
         tex.append(latex_table(header, body, caption="Randomization strategies"))
 

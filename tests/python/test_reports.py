@@ -69,14 +69,17 @@ class ReportScripts(unittest.TestCase):
                  ("convergence", "m", "mincut", "", "", 1, "iterations_to_1pct", ""),
                  ("convergence", "m", "mincut", "", "", 1, "seconds_per_sample", 0.001)]
         write_csv(os.path.join(d, "convergence.csv"), h, rows)
-        write_csv(os.path.join(d, "noise.csv"), h, [("noise", "m", "mincut", f"sigma={s}", s, 1, metric, 1 - s)
-                                                  for s in (0, 0.1, 0.2) for metric in ("pf_correlation", "rand_index")])
+        write_csv(os.path.join(d, "noise.csv"), h, [("noise", "m", "mincut", f"{v}sigma={s}", s, 1, metric, 1 - s)
+                                                  for s in (0, 0.1, 0.2) for metric in ("pf_correlation", "rand_index")
+                                                  for v in ("", "same-seed ")] +
+                  [("noise", "m", "mincut", "rerun", "", 1, metric, 0.8) for metric in ("pf_correlation", "rand_index")])
         write_csv(os.path.join(d, "tessellation.csv"), h, [("tessellation", "m", "mincut", f"faces={f}", f, 1, metric, f / 1e4)
                                                          for f in (250, 1000, 4000) for metric in ("pf_correlation", "rand_index")])
         write_csv(os.path.join(d, "timing.csv"), h,
                   [("timing", f"e@{f}", "mincut", "", f, 1, "seconds_per_sample", f * 1e-7) for f in (1000, 2000, 4000)] +
                   [("timing", "fit", "mincut", "", "", 0, "growth_exponent_seconds_per_sample", 1.0)])
         write_csv(os.path.join(d, "pose.csv"), h, [("pose", "horse", "mincut", "a|b", 1, 1, "pf_correlation", 0.8),
+                                                 ("pose", "horse", "mincut", "rerun a", "", 1, "pf_correlation", 0.64),
                                                  ("pose", "horse", "mincut", "a|b", 1, 1, "top_cut_agreement", 0.7),
                                                  ("pose", "1", "mincut", "Human", 1, 1, "ri_vs_humans", 0.1)])
         write_csv(os.path.join(d, "intra-class.csv"), h, [("intra-class", "class", "mincut", "Ant", "", 0, "ri_vs_humans_mean", 0.1),
@@ -84,6 +87,7 @@ class ReportScripts(unittest.TestCase):
                                                         ("intra-class", "summary", "mincut", "varied/stable", "", 0,
                                                          "ri_vs_humans_std_ratio", 2.0)])
         write_csv(os.path.join(d, "randomization.csv"), h, [("randomization", "e", "mincut", "noise sigma=0.1", 0.1, 1, "pf_correlation", 0.6),
+                                                          ("randomization", "e", "mincut", "rerun", "", 1, "pf_correlation", 0.75),
                                                           ("randomization", "horse", "mincut", "poses 0|1", 1, 1, "pf_correlation", 0.7),
                                                           ("randomization", "1", "mincut", "Human", 1, 1, "ri_vs_humans", 0.12)])
         with open(os.path.join(d, "convergence.json"), "w") as f:
@@ -174,6 +178,9 @@ class ReportScripts(unittest.TestCase):
         self.run_script(os.path.join(REPORTS, "tables", "stability.py"), self.d, "-o", md, "--latex", tex)
         for section in ("Convergence", "Noise", "Tessellation", "Pose", "Intra-class", "Randomization"):
             self.check_table(md, section)
+        # Stability as a fraction of the re-run baseline: noise 0.9 / 0.8, pose 0.8 / 0.64, randomization 0.6 / 0.75.
+        for fraction in ("1.125", "1.250", "0.800"):
+            self.check_table(md, fraction)
 
     def test_scripts_only_read_results(self):
         # The figure and table scripts never import the C++ side or run programs.
