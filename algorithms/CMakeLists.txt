@@ -1,5 +1,6 @@
 add_library(randcuts_algorithms OBJECT
   bk_max_flow.cpp
+  boundary_refinement.cpp
   dual_graph.cpp
   hierarchical_segmenter.cpp
   kmeans_segmenter.cpp

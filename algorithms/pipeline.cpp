@@ -1,6 +1,7 @@
 #include "algorithms/pipeline.h"
 
 
+#include "algorithms/boundary_refinement.h"
 #include "algorithms/decimation.h"
 #include "algorithms/errors.h"
 #include "algorithms/surface_transfer.h"
@@ -71,36 +72,74 @@ SegmentPipelineResult segment_mesh(const TriangleMesh& mesh, const DualGraph& gr
   r.seconds_segmentation = seconds_since(t);
 
   t = Clock::now();
-  std::vector<int> work_face_labels = labels_per_face(work_graph, node_labels);
-  if (decimate_first) {
-    r.face_labels = transfer_face_labels(work, work_face_labels, mesh);
-  } else {
-    r.face_labels = std::move(work_face_labels);
+  // Working-mesh node labels -> one connected region per label on the input mesh.
+  BoundaryRefinementOptions refinement;
+  if (decimate_first && options.refine_band > 0) {
+    refinement.band_radius = options.refine_band * mean_arc_length(work_graph);
   }
-  // One connected region per label, on the input mesh's own dual graph.
-  std::vector<int> input_node_labels(graph.num_nodes());
-  for (int u = 0; u < graph.num_nodes(); ++u) input_node_labels[u] = r.face_labels[graph.node_face[u]];
-  compact_labels(input_node_labels);
-  r.num_segments = make_labels_connected(graph, input_node_labels);
-  r.face_labels = labels_per_face(graph, input_node_labels);
+  auto to_input_faces = [&](const std::vector<int>& labels, int* segments, BoundaryRefinementResult* refined) {
+    std::vector<int> work_face_labels = labels_per_face(work_graph, labels);
+    std::vector<int> face_labels =
+        decimate_first ? transfer_face_labels(work, work_face_labels, mesh) : std::move(work_face_labels);
+    std::vector<int> input_node_labels(graph.num_nodes());
+    for (int u = 0; u < graph.num_nodes(); ++u) input_node_labels[u] = face_labels[graph.node_face[u]];
+    compact_labels(input_node_labels);
+    *segments = make_labels_connected(graph, input_node_labels);
+    if (refinement.band_radius > 0) {
+      const BoundaryRefinementResult rr = refine_boundaries(graph, input_node_labels, refinement);
+      *segments = rr.segments;
+      if (refined) *refined = rr;
+    }
+    return labels_per_face(graph, input_node_labels);
+  };
+  BoundaryRefinementResult refined;
+  r.face_labels = to_input_faces(node_labels, &r.num_segments, &refined);
+  r.refined_boundaries = refined.boundaries;
+  r.refined_faces = refined.faces_changed;
+  if (options.prefix_labels && r.hierarchy.automatic && !r.interrupted) {
+    for (size_t j = 0; j <= r.hierarchy.all_splits.size(); ++j) {
+      int segments = 0;
+      r.prefix_face_labels.push_back(
+          to_input_faces(labels_after_splits(work_graph, r.hierarchy, static_cast<int>(j)), &segments, nullptr));
+    }
+  }
   r.seconds_transfer = seconds_since(t);
   return r;
 }
 
-Json segment_pipeline_json(const SegmentPipelineOptions& o, const SegmentPipelineResult& r) {
+Json auto_rule_json(const AutoStopRule& rule) { return {{"cost_growth", rule.cost_growth}}; }
+
+Json split_records_json(const std::vector<SplitRecord>& records, bool measures) {
   Json splits = Json::array();
-  for (const auto& s : r.hierarchy.splits) {
-    splits.push_back({{"step", s.step},
-                      {"segment_faces", s.segment_nodes},
-                      {"children", s.children},
-                      {"consistency", s.consistency},
-                      {"multiplicity", s.multiplicity},
-                      {"delta_cost", s.delta_cost},
-                      {"cost_after", s.cost_after}});
+  for (const auto& s : records) {
+    Json j = {{"step", s.step},
+              {"segment_faces", s.segment_nodes},
+              {"children", s.children},
+              {"consistency", s.consistency},
+              {"multiplicity", s.multiplicity},
+              {"delta_cost", s.delta_cost},
+              {"cost_after", s.cost_after}};
+    if (measures) {
+      j["segment_area"] = s.segment_area;
+      j["child_area"] = s.child_area;
+      j["cut_length"] = s.cut_length;
+      j["cut_cost"] = s.cut_cost;
+      j["cut_concavity"] = s.cut_concavity;
+      j["segment_pf_mean"] = s.segment_pf_mean;
+      j["agreement"] = s.agreement;
+      j["half_agreement"] = s.half_agreement;
+    }
+    splits.push_back(j);
   }
+  return splits;
+}
+
+Json segment_pipeline_json(const SegmentPipelineOptions& o, const SegmentPipelineResult& r) {
+  const bool automatic = r.hierarchy.automatic;
+  Json splits = split_records_json(r.hierarchy.splits, automatic);
   return {{"requested_segments", o.num_segments == 0 ? Json("auto") : Json(o.num_segments)},
           {"max_segments", o.max_segments},
-          {"auto_rule", {{"cost_growth", o.auto_rule.cost_growth}}},
+          {"auto_rule", auto_rule_json(o.auto_rule)},
           {"segments", r.num_segments},
           {"max_faces", o.max_faces},
           {"decimated", r.decimated},
@@ -108,9 +147,14 @@ Json segment_pipeline_json(const SegmentPipelineOptions& o, const SegmentPipelin
           {"labels_mapped_to_input", r.decimated ? "closest face of the decimated mesh to each input face centroid, "
                                                    "then one connected region per label"
                                                  : "identity"},
+          {"refine_band", o.refine_band},
+          {"boundary_refinement", {{"applied", r.decimated && o.refine_band > 0},
+                                   {"boundaries", r.refined_boundaries},
+                                   {"faces_changed", r.refined_faces}}},
           {"partition_functions", r.hierarchy.partition_functions},
           {"interrupted", r.interrupted},
           {"splits", splits},
+          {"all_splits", automatic ? split_records_json(r.hierarchy.all_splits, true) : Json::array()},
           {"timings_seconds", {{"decimation", r.seconds_decimation},
                                {"segmentation", r.seconds_segmentation},
                                {"transfer", r.seconds_transfer}}}};

@@ -33,6 +33,13 @@ struct SegmentPipelineOptions {
   PartitionOptions sampling;   // per partition function
   AutoStopRule auto_rule;
   DualGraphOptions graph;      // dual graph of the working mesh
+  // Boundaries placed again on the input mesh after a decimated segmentation
+  // (algorithms/boundary_refinement.h): band radius in mean edge lengths of
+  // the decimated mesh; 0 = off (closest-face transfer only). Default 1.
+  double refine_band = 1.0;
+  // Automatic K only: also return the input-face labels after every prefix
+  // of the splits (for fitting and scoring stopping rules offline).
+  bool prefix_labels = false;
 };
 
 struct SegmentPipelineResult {
@@ -42,6 +49,10 @@ struct SegmentPipelineResult {
   int working_faces = 0;
   bool interrupted = false;
   HierarchicalSegmentationResult hierarchy;  // for segmenter-driven methods
+  // With options.prefix_labels: prefix_face_labels[j] = face labels after the
+  // first j of hierarchy.all_splits (as face_labels would be for that K).
+  std::vector<std::vector<int>> prefix_face_labels;
+  int refined_boundaries = 0, refined_faces = 0;  // of the returned segmentation
   double seconds_decimation = 0, seconds_segmentation = 0, seconds_transfer = 0;
 };
 
@@ -51,5 +62,7 @@ SegmentPipelineResult segment_mesh(const TriangleMesh& mesh, const DualGraph& gr
                                    const std::atomic<bool>* stop = nullptr);
 
 Json segment_pipeline_json(const SegmentPipelineOptions& options, const SegmentPipelineResult& result);
+// The automatic-K rule and its parameters.
+Json auto_rule_json(const AutoStopRule& rule);
 
 }  // namespace randcuts

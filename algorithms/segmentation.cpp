@@ -20,7 +20,7 @@ struct Proposal {
   std::vector<int> nodes;        // the segment's nodes (graph ids)
   std::vector<int> region;       // child index of each of `nodes`
   int children = 0;
-  double consistency = 0, multiplicity = 0;
+  SplitRecord measures;  // the split's measures (step and costs filled in when applied)
 };
 
 struct ProposalOrder {
@@ -71,7 +71,91 @@ void binarize(const DualGraph& g, const std::vector<double>& pf, std::vector<int
   children = 2;
 }
 
+// Length-weighted Jaccard overlap of two ascending arc lists.
+double cut_overlap(const DualGraph& g, const std::vector<int>& a, const std::vector<int>& b) {
+  double both = 0, total = 0;
+  size_t i = 0, j = 0;
+  while (i < a.size() || j < b.size()) {
+    if (j == b.size() || (i < a.size() && a[i] < b[j])) {
+      total += g.edge_length[a[i++]];
+    } else if (i == a.size() || b[j] < a[i]) {
+      total += g.edge_length[b[j++]];
+    } else {
+      both += g.edge_length[a[i]];
+      total += g.edge_length[a[i]];
+      ++i, ++j;
+    }
+  }
+  return total > 0 ? both / total : 0.0;
+}
+
+// The measures of a proposed split of the segment `g` (its induced subgraph)
+// by `cut`, with `region` the child of each node; see SplitRecord.
+SplitRecord split_measures(const DualGraph& g, const PartitionResult& pf, const ConsistentCut& cut,
+                           const std::vector<int>& region, double total_area) {
+  SplitRecord m;
+  m.consistency = cut.consistency;
+  m.multiplicity = static_cast<double>(cut.multiplicity) / std::max(pf.samples_completed, 1);
+  const double area = std::max(g.total_area, 1e-300);
+  m.segment_area = g.total_area / std::max(total_area, 1e-300);
+  double child0 = 0;
+  for (int u = 0; u < g.num_nodes(); ++u) {
+    if (region[u] == 0) child0 += g.node_area[u];
+  }
+  m.child_area = std::min(child0, g.total_area - child0) / area;
+  double length = 0, cost = 0, weighted = 0;
+  for (int a : cut.arcs) {
+    length += g.edge_length[a];
+    cost += g.cut_cost[a];
+    weighted += g.edge_length[a] * g.concavity_weight[a];
+  }
+  m.cut_length = length / std::sqrt(area);
+  m.cut_cost = cost / std::sqrt(area);
+  m.cut_concavity = length > 0 ? weighted / length : 1.0;
+  double pf_sum = 0, all_length = 0;
+  for (int a = 0; a < g.num_arcs(); ++a) {
+    pf_sum += g.edge_length[a] * pf.value[a];
+    all_length += g.edge_length[a];
+  }
+  m.segment_pf_mean = all_length > 0 ? pf_sum / all_length : 0.0;
+  double overlap = 0;
+  for (const CutSample& sample : pf.samples) overlap += cut_overlap(g, sample.cut_arcs, cut.arcs);
+  m.agreement = pf.samples.empty() ? 0.0 : overlap / pf.samples.size();
+  // Stability against resampling: the most consistent cut of each half of the samples.
+  const size_t half = pf.samples.size() / 2;
+  if (half > 0) {
+    std::vector<ConsistentCut> best[2];
+    for (int h = 0; h < 2; ++h) {
+      PartitionResult part;
+      part.samples.assign(pf.samples.begin() + (h ? half : 0), h ? pf.samples.end() : pf.samples.begin() + half);
+      part.sample_weight.assign(pf.sample_weight.begin() + (h ? half : 0),
+                                h ? pf.sample_weight.end() : pf.sample_weight.begin() + half);
+      part.samples_completed = static_cast<int>(part.samples.size());
+      part.value = accumulate_partition_function(g, part.samples, part.sample_weight);
+      best[h] = most_consistent_cuts(g, part, 1);
+    }
+    if (!best[0].empty() && !best[1].empty()) m.half_agreement = cut_overlap(g, best[0][0].arcs, best[1][0].arcs);
+  }
+  return m;
+}
+
 }  // namespace
+
+std::vector<int> labels_after_splits(const DualGraph& graph, const HierarchicalSegmentationResult& result,
+                                     int splits) {
+  if (splits < 0 || splits > static_cast<int>(result.all_splits.size())) {
+    throw InvalidArgumentError("labels_after_splits: " + std::to_string(splits) + " splits requested, " +
+                               std::to_string(result.all_splits.size()) + " recorded");
+  }
+  std::vector<int> labels = graph.component;
+  size_t move = 0;
+  for (int s = 0; s < splits; ++s) {
+    for (int c = 1; c < result.all_splits[s].children; ++c, ++move) {
+      for (int u : result.moves[move].second) labels[u] = result.moves[move].first;
+    }
+  }
+  return labels;
+}
 
 int choose_num_segments(const std::vector<SplitRecord>& splits, int components, const AutoStopRule& rule) {
   int accepted = 0;
@@ -135,8 +219,12 @@ HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& gr
     p->region = regions_of_cut(sub.graph, best[0].arcs, &p->children);
     if (p->children < 2) return;
     if (p->children > 2) binarize(sub.graph, pf.value, p->region, p->children);
-    p->consistency = best[0].consistency;
-    p->multiplicity = static_cast<double>(best[0].multiplicity) / std::max(pf.samples_completed, 1);
+    if (result.automatic) {
+      p->measures = split_measures(sub.graph, pf, best[0], p->region, graph.total_area);
+    } else {
+      p->measures.consistency = best[0].consistency;
+      p->measures.multiplicity = static_cast<double>(best[0].multiplicity) / std::max(pf.samples_completed, 1);
+    }
     // ΔJ = Σ J(child) - J(segment), with children's cuts measured in the whole graph.
     std::vector<std::vector<int>> child_nodes(p->children);
     for (size_t i = 0; i < nodes.size(); ++i) child_nodes[p->region[i]].push_back(nodes[i]);
@@ -152,7 +240,7 @@ HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& gr
   };
 
   for (int l = 0; l < num_labels && !result.interrupted; ++l) propose(l);
-  std::vector<std::pair<int, std::vector<int>>> moves;  // (new label, nodes moved to it) per split
+  std::vector<std::pair<int, std::vector<int>>>& moves = result.moves;  // (new label, nodes moved to it)
   int step = 0;
   while (num_labels < target && !queue.empty() && !result.interrupted) {
     if (stop && stop->load()) {
@@ -168,12 +256,10 @@ HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& gr
     members.resize(num_labels);
     cost.resize(num_labels);
     for (int c = 0; c < p->children; ++c) members[child_label[c]].clear();
-    SplitRecord rec;
+    SplitRecord rec = p->measures;
     rec.step = ++step;
     rec.segment_nodes = static_cast<int>(p->nodes.size());
     rec.children = p->children;
-    rec.consistency = p->consistency;
-    rec.multiplicity = p->multiplicity;
     rec.delta_cost = p->delta * scale;
     for (size_t i = 0; i < p->nodes.size(); ++i) {
       const int u = p->nodes[i];
@@ -194,6 +280,11 @@ HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& gr
 
   result.labels = labels;
   result.num_segments = num_labels;
+  if (result.automatic) {
+    result.all_splits = result.splits;
+  } else {
+    moves.clear();  // only automatic runs replay prefixes
+  }
   if (result.automatic && !result.interrupted) {
     const int k = choose_num_segments(result.splits, graph.num_components, options.auto_rule);
     if (k < num_labels) {
@@ -204,14 +295,7 @@ HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& gr
         ++splits;
       }
       result.splits.resize(splits);
-      std::vector<int> replay = graph.component;
-      size_t move = 0;
-      for (int s = 0; s < splits; ++s) {
-        for (int c = 1; c < result.splits[s].children; ++c, ++move) {
-          for (int u : moves[move].second) replay[u] = moves[move].first;
-        }
-      }
-      result.labels = std::move(replay);
+      result.labels = labels_after_splits(graph, result, splits);
       result.num_segments = labels_made;
     }
   }

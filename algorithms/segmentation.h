@@ -39,6 +39,8 @@ struct HierarchicalSegmentationOptions {
   AutoStopRule auto_rule;
 };
 
+// One applied split and the measures a stopping rule may use. "Length" is
+// edge length; scale-free quantities are divided by sqrt(area) as marked.
 struct SplitRecord {
   int step = 0;                  // 1-based order of application
   int segment_nodes = 0;         // size of the segment that was split
@@ -47,12 +49,24 @@ struct SplitRecord {
   double multiplicity = 0.0;     // fraction of samples that produced exactly this cut
   double delta_cost = 0.0;       // ΔJ of the split (dimensionless: x sqrt(total area))
   double cost_after = 0.0;       // J of the whole segmentation after it
+  double segment_area = 0.0;     // area of the split segment / total area
+  double child_area = 0.0;       // area of its smaller child / the segment's area
+  double cut_length = 0.0;       // length of the cut / sqrt(segment area)
+  double cut_cost = 0.0;         // cut cost (length x concavity weight) / sqrt(segment area)
+  double cut_concavity = 0.0;    // length-weighted mean concavity weight w along the cut (1 = flat/convex)
+  double segment_pf_mean = 0.0;  // length-weighted mean partition function over the segment's arcs
+  double agreement = 0.0;        // mean over samples of the length-weighted Jaccard overlap of their cut with this one
+  double half_agreement = 0.0;   // Jaccard overlap of the most consistent cuts of the two halves of the samples
 };
 
 struct HierarchicalSegmentationResult {
   std::vector<int> labels;       // per node, 0..num_segments-1, each label connected
   int num_segments = 0;
   std::vector<SplitRecord> splits;   // applied splits, in order
+  // Automatic K: every split run (up to max_segments), with the nodes each
+  // moved to its new label, so any prefix can be replayed (labels_after_splits).
+  std::vector<SplitRecord> all_splits;
+  std::vector<std::pair<int, std::vector<int>>> moves;  // (new label, nodes), one per new segment
   int partition_functions = 0;       // computed (including unused proposals)
   double seconds = 0.0;
   bool interrupted = false;
@@ -65,5 +79,9 @@ HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& gr
 
 // K chosen by the automatic rule from a run's split records.
 int choose_num_segments(const std::vector<SplitRecord>& splits, int components, const AutoStopRule& rule);
+
+// Node labels after the first `splits` of result.all_splits (0 = the
+// components), from an automatic run.
+std::vector<int> labels_after_splits(const DualGraph& graph, const HierarchicalSegmentationResult& result, int splits);
 
 }  // namespace randcuts

@@ -56,6 +56,7 @@ struct SegmentationArgs {
   int max_segments = SegmentPipelineOptions{}.max_segments;
   int max_faces = SegmentPipelineOptions{}.max_faces;
   double auto_growth = AutoStopRule{}.cost_growth;
+  double refine_band = SegmentPipelineOptions{}.refine_band;
   SegmentPipelineOptions options(const PartitionOptions& sampling, const DualGraphOptions& graph) const;
 };
 void add_segmentation_options(CLI::App& cmd, SegmentationArgs& args);

@@ -12,7 +12,7 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   struct Args {
     std::string psb, out, label, counts = "by-model", models, references = "human,none,every";
     int limit = 0, jobs = 0;
-    bool references_only = false;
+    bool references_only = false, score_prefixes = false;
     MethodArgs method;
     SamplingArgs sampling;
     SegmentationArgs segmentation;
@@ -32,6 +32,9 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   cmd->add_option("--references", a->references, "reference rows: any of human,none,every, or 'off'")
       ->capture_default_str();
   cmd->add_flag("--references-only", a->references_only, "compute only the reference rows");
+  cmd->add_flag("--score-prefixes", a->score_prefixes,
+                "--counts auto: also score the segmentation at every K the splits passed through "
+                "(results/<label>/<id>.json, details.prefix_metrics)");
   cmd->add_option("--jobs", a->jobs, "models evaluated in parallel (0 = all cores); results do not depend on it")
       ->capture_default_str();
   cmd->callback([a, &registry] {
@@ -42,6 +45,7 @@ void add_eval_command(CLI::App& app, Registry& registry) {
     o.label = a->label;
     o.sampling = a->sampling.options();
     o.segmentation = a->segmentation.options(o.sampling, DualGraphOptions{});
+    o.segmentation.prefix_labels = a->score_prefixes;
     o.counts = a->counts;
     o.models = parse_model_list(a->models);
     o.limit = a->limit;

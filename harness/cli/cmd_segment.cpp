@@ -33,6 +33,10 @@ void add_segmentation_options(CLI::App& cmd, SegmentationArgs& a) {
   cmd.add_option("--auto-growth", a.auto_growth,
                  "-k auto: stop once the cut cost grew by this many times the first split's increase")
       ->capture_default_str();
+  cmd.add_option("--refine-band", a.refine_band,
+                 "after a decimated segmentation, place each boundary again on the input mesh by a min cut within "
+                 "this many decimated mean edge lengths of it (0 = off)")
+      ->capture_default_str();
 }
 
 SegmentPipelineOptions SegmentationArgs::options(const PartitionOptions& sampling, const DualGraphOptions& graph) const {
@@ -44,6 +48,8 @@ SegmentPipelineOptions SegmentationArgs::options(const PartitionOptions& samplin
   o.sampling = sampling;
   if (!(auto_growth > 0)) throw InvalidArgumentError("--auto-growth must be positive");
   o.auto_rule.cost_growth = auto_growth;
+  if (!(refine_band >= 0)) throw InvalidArgumentError("--refine-band must be >= 0");
+  o.refine_band = refine_band;
   o.graph = graph;
   return o;
 }

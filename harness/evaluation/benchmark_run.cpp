@@ -82,8 +82,11 @@ BenchmarkRunResult run_benchmark(const Registry& registry, const BenchmarkRunOpt
                  {"counts", opt.counts},
                  {"max_segments", seg_options.max_segments},
                  {"max_faces", seg_options.max_faces},
-                 {"auto_growth", seg_options.auto_rule.cost_growth},
+                 {"auto_rule", auto_rule_json(seg_options.auto_rule)},
+                 {"prefix_metrics", seg_options.prefix_labels},
+                 {"refine_band", seg_options.refine_band},
                  {"revision", git_revision()}};
+  if (is_counts_file(opt.counts)) config["counts_sha256"] = sha256_file(opt.counts);
   const std::string config_hash = sha256_hex(config.dump()).substr(0, 16);
   const fs::path out(opt.out);
   fs::create_directories(out / "seg" / label);

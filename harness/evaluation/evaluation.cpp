@@ -147,12 +147,61 @@ ModelResult evaluate_method(const LoadedModel& m, const Registry& registry, cons
   r.segments = seg.num_segments;
   r.details = segment_pipeline_json(options, seg);
   if (!seg_path.empty()) write_seg(seg_path, seg.face_labels);
-  r.metrics = average_against(MetricMesh(m.mesh), seg.face_labels, m.humans);
+  const MetricMesh metric_mesh(m.mesh);
+  r.metrics = average_against(metric_mesh, seg.face_labels, m.humans);
+  if (!seg.prefix_face_labels.empty()) {
+    // Every K the automatic run passed through, scored like the chosen one.
+    Json prefixes = Json::array();
+    for (size_t j = 0; j < seg.prefix_face_labels.size(); ++j) {
+      const std::vector<int>& labels = seg.prefix_face_labels[j];
+      prefixes.push_back({{"splits", j},
+                          {"segments", count_segments(labels)},
+                          {"metrics", metrics_to_json(average_against(metric_mesh, labels, m.humans))}});
+    }
+    r.details["prefix_metrics"] = prefixes;
+  }
   return r;
+}
+
+std::map<int, int> read_segment_counts(const std::string& path) {
+  std::map<int, int> counts;
+  const std::string text = read_file(path);
+  size_t line_start = 0;
+  int line = 0;
+  while (line_start < text.size()) {
+    size_t end = text.find('\n', line_start);
+    if (end == std::string::npos) end = text.size();
+    std::string row = text.substr(line_start, end - line_start);
+    line_start = end + 1;
+    ++line;
+    if (!row.empty() && row.back() == '\r') row.pop_back();
+    if (row.empty() || (line == 1 && row.rfind("id", 0) == 0)) continue;  // header
+    const auto comma = row.find(',');
+    int id = 0, k = 0;
+    bool ok = comma != std::string::npos;
+    if (ok) {
+      const auto [p1, e1] = std::from_chars(row.data(), row.data() + comma, id);
+      const auto [p2, e2] = std::from_chars(row.data() + comma + 1, row.data() + row.size(), k);
+      ok = e1 == std::errc() && p1 == row.data() + comma && e2 == std::errc() && p2 == row.data() + row.size() && k >= 1;
+    }
+    if (!ok) throw FormatError(path + ":" + std::to_string(line) + ": expected 'id,segments' with segments >= 1");
+    counts[id] = k;
+  }
+  return counts;
+}
+
+bool is_counts_file(const std::string& counts) {
+  return counts.find('/') != std::string::npos || (counts.size() > 4 && counts.substr(counts.size() - 4) == ".csv");
 }
 
 int target_segments(const PsbDataset& ds, int id, const std::string& counts) {
   if (counts == "auto") return 0;
+  if (is_counts_file(counts)) {
+    const std::map<int, int> file = read_segment_counts(counts);
+    const auto k = file.find(id);
+    if (k == file.end()) throw FormatError(counts + ": no count for model " + std::to_string(id));
+    return k->second;
+  }
   const auto it = ds.segment_counts.find(counts);
   if (it != ds.segment_counts.end()) {
     const auto k = it->second.find(id);
@@ -167,8 +216,8 @@ int target_segments(const PsbDataset& ds, int id, const std::string& counts) {
   if (counts == "by-model" || counts == "by-category" || counts == "by-dataset") {
     throw IoError(ds.root + ": util/parameters has no nSeg file for " + counts);
   }
-  throw InvalidArgumentError("--counts must be by-model, by-category, by-dataset, auto or a positive number, got '" +
-                             counts + "'");
+  throw InvalidArgumentError("--counts must be by-model, by-category, by-dataset, auto, a positive number or a "
+                             "CSV file of id,segments, got '" + counts + "'");
 }
 
 std::vector<SummaryRow> summarize(const std::vector<ModelResult>& results) {

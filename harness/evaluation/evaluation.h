@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -58,8 +59,12 @@ ModelResult evaluate_method(const LoadedModel& model, const Registry& registry, 
                             const std::string& seg_path, const std::atomic<bool>* stop);
 
 // The target K of a model for a --counts choice: "by-model", "by-category",
-// "by-dataset" (from the benchmark's nSeg files), "auto" (0) or a number.
+// "by-dataset" (from the benchmark's nSeg files), "auto" (0), a number, or a
+// CSV file of `id,segments` rows (a path: contains '/' or ends in .csv).
 int target_segments(const PsbDataset& ds, int id, const std::string& counts);
+bool is_counts_file(const std::string& counts);
+// id -> K from such a file (header "id,..." allowed); FormatError on a bad row.
+std::map<int, int> read_segment_counts(const std::string& path);
 
 // Summary rows: one per (method, category) plus (method, "all"); means over
 // models (Cut Discrepancy over models where it is defined).
