@@ -96,8 +96,8 @@ def main(argv=None):
                 # Correlation as a fraction of the re-run's; for 1 - RI, the Rand Index (agreement) as a
                 # fraction of the re-run's, which stays defined when the re-run reproduces the segmentation.
                 agree = (lambda v: v) if metric == "pf_correlation" else (lambda v: 1 - v)
-                title = label + " / re-run" if metric == "pf_correlation" else "RI vs reference / re-run"
-                body.append([mesh, method, title, "1.000"] +
+                measure = label + " / re-run" if metric == "pf_correlation" else "RI vs reference / re-run"
+                body.append([mesh, method, measure, "1.000"] +
                             [fmt(agree(at(indep, x)) / agree(base)) if at(indep, x) is not None and agree(base) else ""
                              for x in xs])
             if same:
