@@ -2,7 +2,7 @@
 """Figs. 13/14 analogue: segmentations of several meshes, ours beside CGAL's
 Shape Diameter segmentation and a human one (one row per mesh).
 
-  fig_segmentations.py --row MESH LABEL=SEG [LABEL=SEG ...] [--row ...] -o OUT
+  fig_segmentations.py --row MESH LABEL=SEG [LABEL=SEG ...] [--row ...] -o OUT [--size WxH]
 """
 import argparse
 import os
@@ -17,9 +17,11 @@ def main(argv=None):
     p.add_argument("--row", nargs="+", action="append", required=True, metavar="ARG", help="MESH LABEL=SEG ...")
     p.add_argument("-o", "--output", required=True)
     p.add_argument("--up", default="0,1,0")
+    p.add_argument("--size", default="360x300", help="panel size in pixels, WxH")
     p.add_argument("--meta", nargs="*", default=[])
     a = p.parse_args(argv)
     up = [float(x) for x in a.up.split(",")]
+    size = tuple(int(x) for x in a.size.lower().split("x"))
     columns = max(len(r) - 1 for r in a.row)
     panels, titles = [], []
     for r in a.row:
@@ -28,12 +30,13 @@ def main(argv=None):
         for item in r[1:]:
             label, seg = item.split("=", 1)
             labels = meshio.read_seg(seg)
-            panels.append(figures.seg_panel(verts, faces, labels, up=up))
+            panels.append(figures.seg_panel(verts, faces, labels, size=size, up=up))
             titles.append(f"{name}: {label} ({labels.max() + 1})")
         for _ in range(columns - (len(r) - 1)):
             panels.append(panels[-1] * 0 + 1)
             titles.append("")
-    figures.grid(panels, titles, columns, a.output, footer=figures.provenance(*a.meta))
+    figures.grid(panels, titles, columns, a.output, footer=figures.provenance(*a.meta),
+                 panel_inches=2.6 * size[0] / 360)
 
 
 if __name__ == "__main__":

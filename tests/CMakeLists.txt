@@ -20,6 +20,7 @@ set(RANDCUTS_TESTS
   test_eval
   test_baselines
   test_experiments
+  test_boundary_refinement
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -5,6 +5,7 @@
 #include "tests/test_support.h"
 
 #include "algorithms/mesh_io.h"
+#include "algorithms/provenance.h"
 
 #include <gtest/gtest.h>
 
@@ -78,6 +79,43 @@ TEST_F(Eval, SmallSubsetEndToEnd) {
   r = test::run_cli("eval '" + psb_ + "' --models 125 -n 50 --out '" + out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("RI"), std::string::npos);
+}
+
+// The protocol of the automatic-K evaluation: one automatic run records every
+// prefix's metrics; K chosen offline per model and passed back through
+// --counts FILE reproduces exactly those metrics with the real pipeline.
+TEST_F(Eval, PrefixMetricsMatchTheSegmentationAtThatK) {
+  const std::string out = test::temp_dir("eval-prefixes");
+  auto r = test::run_cli("eval '" + psb_ + "' --models 341,342 -n 60 --counts auto --max-segments 6 --score-prefixes "
+                         "--references off --label auto --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string counts = "id,segments\n";
+  std::map<std::string, Json> chosen;
+  for (const std::string id : {"341", "342"}) {
+    const Json j = Json::parse(read_file(out + "/results/auto/" + id + ".json"));
+    const Json& prefixes = j["details"]["prefix_metrics"];
+    ASSERT_EQ(prefixes.size(), j["details"]["all_splits"].size() + 1);
+    ASSERT_GE(prefixes.size(), 4u);
+    EXPECT_EQ(prefixes[0]["segments"].get<int>(), 1);
+    const int k = id == "341" ? 3 : 4;  // any K the run passed through
+    counts += id + "," + std::to_string(k) + "\n";
+    chosen[id] = prefixes[k - 1]["metrics"];
+  }
+  const std::string file = out + "/counts.csv";
+  write_file_atomic(file, counts);
+  r = test::run_cli("eval '" + psb_ + "' --models 341,342 -n 60 --counts '" + file +
+                    "' --references off --label chosen --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& [id, metrics] : chosen) {
+    const Json j = Json::parse(read_file(out + "/results/chosen/" + id + ".json"));
+    EXPECT_EQ(j["target_segments"].get<int>(), id == "341" ? 3 : 4);
+    EXPECT_EQ(j["metrics"], metrics) << "model " << id;
+  }
+  // A counts file without the model is an error naming it.
+  write_file_atomic(file, "id,segments\n341,3\n");
+  r = test::run_cli("eval '" + psb_ + "' --models 342 -n 60 --counts '" + file + "' --references off --out '" + out + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no count for model 342"), std::string::npos) << r.err;
 }
 
 TEST_F(Eval, RejectsBadArguments) {

@@ -3,6 +3,7 @@
 #include "algorithms/errors.h"
 
 #include "algorithms/random.h"
+#include "algorithms/shortest_paths.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
@@ -62,6 +63,63 @@ TEST(MaxFlow, BackEndsAgreeOnRandomGraphs) {
     }
     if (n <= 14) {
       EXPECT_EQ(flows[0], brute_force_min_cut(g, cap, s, t));
+    }
+  }
+}
+
+// Starting Boykov-Kolmogorov from search trees (what the min-cut segmenter
+// does) changes the work, never the cut: same flow, same minimal source side.
+TEST(MaxFlow, InitialTreesGiveTheSameCut) {
+  Rng rng(13);
+  for (int trial = 0; trial < 80; ++trial) {
+    const int n = 6 + static_cast<int>(uniform_index(rng, 300));
+    const DualGraph g = test::random_graph(n, 2 * n, 7000 + trial);
+    std::vector<int64_t> cap(g.num_arcs());
+    for (auto& c : cap) c = static_cast<int64_t>(uniform_index(rng, 50));  // zero capacities too
+    const int s = static_cast<int>(uniform_index(rng, n));
+    int t = s;
+    while (t == s) t = static_cast<int>(uniform_index(rng, n));
+    std::vector<double> cost(g.num_arcs());
+    for (auto& c : cost) c = 0.1 + uniform01(rng);
+    const std::vector<double> incidence = incidence_costs(g, cost);
+    // Shortest-path trees of both seeds, split where they are equally far, along positive capacities.
+    BoundedSearch from_s, from_t;
+    std::vector<double> ds, dt;
+    from_s.run(g, incidence, s, ds);
+    from_t.run(g, incidence, t, dt);
+    InitialFlowTrees trees;
+    trees.tree.assign(n, 0);
+    trees.parent_incidence.assign(n, -1);
+    trees.depth.assign(n, 0);
+    trees.tree[s] = 1;
+    trees.tree[t] = 2;
+    for (int side = 0; side < 2; ++side) {
+      const BoundedSearch& search = side == 0 ? from_s : from_t;
+      const std::vector<double>& own = side == 0 ? ds : dt;
+      const std::vector<double>& other = side == 0 ? dt : ds;
+      for (int pass = 0; pass < n; ++pass) {  // parents first: repeat until nothing changes
+        bool changed = false;
+        for (int u = 0; u < n; ++u) {
+          const int k = search.parent_incidence()[u];
+          const int p = search.parent()[u];
+          if (trees.tree[u] != 0 || k < 0 || !(own[u] < other[u]) || cap[g.incident_arc[k]] <= 0) continue;
+          if (trees.tree[p] != side + 1) continue;
+          trees.tree[u] = static_cast<signed char>(side + 1);
+          trees.parent_incidence[u] = k;
+          trees.depth[u] = trees.depth[p] + 1;
+          changed = true;
+        }
+        if (!changed) break;
+      }
+    }
+    MinCutSolver solver(g, MaxFlowAlgorithm::BoykovKolmogorov);
+    std::vector<char> plain, seeded;
+    const int64_t f0 = solver.solve(cap, s, t, plain);
+    const int64_t f1 = solver.solve(cap, s, t, seeded, &trees);
+    EXPECT_EQ(f0, f1) << "trial " << trial;
+    EXPECT_EQ(plain, seeded) << "trial " << trial;
+    if (n <= 14) {
+      EXPECT_EQ(f1, brute_force_min_cut(g, cap, s, t));
     }
   }
 }

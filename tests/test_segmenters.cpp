@@ -7,12 +7,14 @@
 #include "algorithms/mesh_io.h"
 #include "algorithms/registry.h"
 #include "algorithms/segmentation.h"
+#include "algorithms/shortest_paths.h"
 #include "datasets/synthetic_shapes.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <set>
 
 namespace randcuts {
@@ -57,6 +59,50 @@ TEST(MinCut, SampleIsATwoWayCutThroughTheCheapestRing) {
     junction_cuts += all_at_junction;
   }
   EXPECT_GE(junction_cuts, 20);  // most random seed pairs are separated at a junction ring
+}
+
+// The min-cut seeds' bucket search returns Dijkstra's distances bit for bit,
+// whatever the costs (tiny, huge, zero) and the bound.
+TEST(MinCut, BucketSearchMatchesDijkstraBitForBit) {
+  Rng rng(5);
+  const DualGraph creature = build_dual_graph(make_voxel_creature(3).mesh);
+  for (int trial = 0; trial < 60; ++trial) {
+    DualGraph random = test::random_graph(20 + static_cast<int>(uniform_index(rng, 400)), 300, 900 + trial);
+    const bool mesh = trial % 3 == 0;
+    const DualGraph& g = mesh ? creature : random;
+    std::vector<double> cost(g.num_arcs());
+    for (auto& c : cost) {
+      const double r = uniform01(rng);
+      c = r < 0.05 ? 0.0 : r < 0.1 ? 1e9 * uniform01(rng) : std::exp(8 * uniform01(rng) - 4);
+    }
+    const std::vector<double> incidence = mesh ? g.incident_traversal_cost : incidence_costs(g, cost);
+    const int n = g.num_nodes();
+    const int s = static_cast<int>(uniform_index(rng, n));
+    int t = s;
+    while (t == s) t = static_cast<int>(uniform_index(rng, n));
+    SearchLimit limit;
+    if (trial % 2 == 0) {
+      limit.target = t;
+      limit.target_factor = 1.0 + uniform01(rng);
+    } else if (trial % 4 == 1) {
+      limit.max_distance = 5 * uniform01(rng);
+    }
+    ShortestPaths dijkstra;
+    BoundedSearch buckets;
+    std::vector<double> expected, got;
+    const int sources[1] = {s};
+    dijkstra.run(g, incidence, sources, expected, nullptr, nullptr, {}, limit);
+    buckets.run(g, incidence, s, got, limit);
+    ASSERT_EQ(got.size(), expected.size());
+    EXPECT_EQ(std::memcmp(got.data(), expected.data(), got.size() * sizeof(double)), 0) << "trial " << trial;
+    for (int u = 0; u < n; ++u) {  // parents give each finite distance exactly
+      if (u == s || got[u] == kUnreachable) continue;
+      const int k = buckets.parent_incidence()[u];
+      ASSERT_GE(k, 0);
+      EXPECT_EQ(g.neighbor[k], u);
+      EXPECT_EQ(got[buckets.parent()[u]] + incidence[k], got[u]);
+    }
+  }
 }
 
 TEST(MinCut, EveryBackEndDrawsTheSameSamples) {
@@ -304,6 +350,46 @@ TEST(PartitionSegmentation, AutomaticKFollowsTheCostCurve) {
   EXPECT_EQ(r.num_segments, choose_num_segments(r.splits, 1, o.auto_rule));
   EXPECT_GE(r.num_segments, 2);
   EXPECT_TRUE(every_label_connected(g, r.labels));
+}
+
+}  // namespace
+}  // namespace randcuts
+
+namespace randcuts {
+namespace {
+
+// An automatic run replays to the K-given segmentation at every prefix: the
+// splits are the same whatever the final K, so stopping rules can be fitted
+// offline on one recorded run.
+TEST(PartitionSegmentation, AutomaticPrefixesAreTheKGivenSegmentations) {
+  const DualGraph g = build_dual_graph(make_voxel_creature(2).mesh);
+  HierarchicalSegmentationOptions o;
+  o.num_segments = 0;
+  o.max_segments = 8;
+  o.sampling.samples = 60;
+  const auto automatic = segment_by_partition_function(g, mincut_factory(), o);
+  ASSERT_GE(automatic.all_splits.size(), 4u);
+  for (const SplitRecord& s : automatic.all_splits) {
+    EXPECT_GT(s.segment_area, 0.0);
+    EXPECT_LE(s.segment_area, 1.0);
+    EXPECT_GT(s.child_area, 0.0);
+    EXPECT_LE(s.child_area, 0.5);
+    EXPECT_GE(s.agreement, s.multiplicity - 1e-12);  // exact repeats overlap fully
+    EXPECT_LE(s.agreement, 1.0);
+    EXPECT_GE(s.half_agreement, 0.0);
+    EXPECT_LE(s.half_agreement, 1.0);
+    EXPECT_GT(s.cut_concavity, 0.0);
+    EXPECT_LE(s.cut_concavity, 1.0);
+  }
+  for (int k = 2; k <= 5; ++k) {
+    o.num_segments = k;
+    const auto given = segment_by_partition_function(g, mincut_factory(), o);
+    EXPECT_EQ(labels_after_splits(g, automatic, k - 1), given.labels) << "K = " << k;
+    for (int i = 0; i < k - 1; ++i) EXPECT_EQ(automatic.all_splits[i].delta_cost, given.splits[i].delta_cost);
+  }
+  EXPECT_EQ(labels_after_splits(g, automatic, 0), g.component);
+  EXPECT_THROW(labels_after_splits(g, automatic, static_cast<int>(automatic.all_splits.size()) + 1),
+               InvalidArgumentError);
 }
 
 }  // namespace
