@@ -6,9 +6,13 @@
 #include "algorithms/max_flow.h"
 #include "algorithms/mincut_segmenter.h"
 #include "algorithms/partition_function.h"
+#include "algorithms/shortest_paths.h"
 #include "harness/benchmarks/bench_meshes.h"
 
 #include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
 
 namespace randcuts::bench {
 namespace {
@@ -86,6 +90,81 @@ void BM_MaxFlowSolve(benchmark::State& state) {
   state.SetLabel(to_string(algorithm));
 }
 BENCHMARK(BM_MaxFlowSolve)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+// --- The min-cut sample's parts (issue 18: profile of one sample) ---------------------------
+
+// The two bounded searches of one sample: Dijkstra with the 4-ary heap (before)
+// and the exact bucket search the segmenter uses (after); same distances.
+void BM_SeedSearchesDijkstra(benchmark::State& state) {
+  const DualGraph& g = elephant_graph(static_cast<int>(state.range(0)));
+  ShortestPaths paths;
+  std::vector<double> ds, dt;
+  uint64_t i = 0;
+  const double factor = 1.0 + 0.15 / 0.7;  // s = 0.05
+  for (auto _ : state) {
+    Rng rng(derive_seed(1, i++));
+    const int s = static_cast<int>(uniform_index(rng, g.num_nodes())), t = (s + 1 + static_cast<int>(uniform_index(rng, g.num_nodes() - 1))) % g.num_nodes();
+    const int S[1] = {s}, T[1] = {t};
+    SearchLimit ls;
+    ls.target = t;
+    ls.target_factor = factor;
+    paths.run(g, g.incident_traversal_cost, S, ds, nullptr, nullptr, {}, ls);
+    SearchLimit lt;
+    lt.max_distance = factor * ds[t];
+    paths.run(g, g.incident_traversal_cost, T, dt, nullptr, nullptr, {}, lt);
+    benchmark::DoNotOptimize(dt.data());
+  }
+}
+void BM_SeedSearchesBuckets(benchmark::State& state) {
+  const DualGraph& g = elephant_graph(static_cast<int>(state.range(0)));
+  BoundedSearch from_s, from_t;
+  from_s.prepare(g, g.incident_traversal_cost);
+  from_t.prepare(g, g.incident_traversal_cost);
+  std::vector<double> ds, dt;
+  uint64_t i = 0;
+  const double factor = 1.0 + 0.15 / 0.7;
+  for (auto _ : state) {
+    Rng rng(derive_seed(1, i++));
+    const int s = static_cast<int>(uniform_index(rng, g.num_nodes())), t = (s + 1 + static_cast<int>(uniform_index(rng, g.num_nodes() - 1))) % g.num_nodes();
+    SearchLimit ls;
+    ls.target = t;
+    ls.target_factor = factor;
+    from_s.run(g, g.incident_traversal_cost, s, ds, ls);
+    SearchLimit lt;
+    lt.max_distance = factor * ds[t];
+    from_t.run(g, g.incident_traversal_cost, t, dt, lt);
+    benchmark::DoNotOptimize(dt.data());
+  }
+}
+BENCHMARK(BM_SeedSearchesDijkstra)->Arg(4000)->Arg(16000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SeedSearchesBuckets)->Arg(4000)->Arg(16000)->Unit(benchmark::kMicrosecond);
+
+// 400 min-cut samples on the development models of 3,000-5,000 faces (all
+// cores, wall time), from $RANDCUTS_DATA_DIR; skipped without the data.
+void BM_MinCutPartition400Psb(benchmark::State& state) {
+  const char* dir = std::getenv("RANDCUTS_DATA_DIR");
+  const std::string mesh = std::string(dir ? dir : "") + "/MeshsegBenchmark-1.0/data/off/" +
+                           std::to_string(state.range(0)) + ".off";
+  if (!dir || !std::filesystem::exists(mesh)) {
+    state.SkipWithError("set RANDCUTS_DATA_DIR to the benchmark data");
+    return;
+  }
+  static std::map<int64_t, DualGraph> graphs;
+  if (!graphs.count(state.range(0))) graphs[state.range(0)] = build_dual_graph(read_mesh(mesh));
+  const DualGraph& g = graphs[state.range(0)];
+  PartitionOptions o;
+  o.samples = 400;
+  for (auto _ : state) {
+    const PartitionResult r = compute_partition_function(g, [] { return std::make_unique<MinCutSegmenter>(); }, o);
+    benchmark::DoNotOptimize(r.value.data());
+  }
+  state.counters["faces"] = g.num_nodes();
+}
+BENCHMARK(BM_MinCutPartition400Psb)
+    ->Arg(46)->Arg(47)->Arg(185)->Arg(341)->Arg(342)->Arg(343)->Arg(386)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 }  // namespace
 }  // namespace randcuts::bench
