@@ -1,6 +1,7 @@
 add_library(randcuts_algorithms OBJECT
   bk_max_flow.cpp
   deformation.cpp
+  boundary_refinement.cpp
   dual_graph.cpp
   edge_function_segmentation.cpp
   hierarchical_segmenter.cpp

@@ -39,6 +39,7 @@ set(RANDCUTS_TESTS
   test_fuzz_regressions
   test_registration
   test_deformation
+  test_boundary_refinement
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,12 @@ ModelResult evaluate_segmentation(const LoadedModel& model, const std::vector<in
                                   const std::string& label);
 
 // The target K of a model for a --counts choice: "by-model", "by-category",
-// "by-dataset" (from the benchmark's nSeg files), "auto" (0) or a number.
+// "by-dataset" (from the benchmark's nSeg files), "auto" (0), a number, or a
+// CSV file of `id,segments` rows (a path: contains '/' or ends in .csv).
 int target_segments(const PsbDataset& ds, int id, const std::string& counts);
+bool is_counts_file(const std::string& counts);
+// id -> K from such a file (header "id,..." allowed); FormatError on a bad row.
+std::map<int, int> read_segment_counts(const std::string& path);
 
 // Summary rows: one per (method, category) plus (method, "all"); means over
 // models (Cut Discrepancy over models where it is defined).
