@@ -29,6 +29,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 
+from rclib.atomic import write_text  # noqa: E402
 from rclib.tables import markdown_table  # noqa: E402
 
 METRICS = ["cut_discrepancy", "hamming", "hamming_rm", "hamming_rf", "rand_index", "gce", "lce"]
@@ -308,11 +309,9 @@ def main(argv=None):
              "|K - K_human|, then mean 1 - RI) and applied to the 19th; metrics are those of the segmentation at the "
              "chosen K (eval's prefix metrics). 'Fitted on all' shows the parameters fitted on every model (what "
              "`-k auto` uses).", "", markdown_table(header, body), ""]
-    with open(a.output, "w") as f:
-        f.write("\n".join(lines))
+    write_text(a.output, "\n".join(lines))
     if a.json:
-        with open(a.json, "w") as f:
-            json.dump(fits, f, indent=1)
+        write_text(a.json, json.dumps(fits, indent=1))
     print(f"table: {a.output}")
 
 

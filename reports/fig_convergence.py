@@ -22,7 +22,7 @@ def main(argv=None):
     series = defaultdict(list)
     for r in meshio.read_csv_rows(a.csv):
         if r["metric"] in ("max_error", "rms_error") and r["x"] and r["value"]:
-            series[(r["metric"], r["method"], r["mesh"])].append((float(r["x"]), float(r["value"])))
+            series[(r["metric"], r["setting"], r["mesh"])].append((float(r["x"]), float(r["value"])))
     if not series:
         raise SystemExit(f"{a.csv}: no max_error/rms_error rows")
     plt = figures.mpl()

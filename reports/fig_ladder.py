@@ -38,10 +38,10 @@ def main(argv=None):
     for r in meshio.read_csv_rows(a.csv):
         if not r["value"] or r["metric"] not in ("pf_correlation", "rand_index"):
             continue
-        if r["setting"] == "rerun":
-            rerun[(r["metric"], r["mesh"], r["method"])].append(float(r["value"]))
-        elif r["x"] and not r["setting"].startswith("same-seed"):
-            curves[(r["metric"], r["mesh"], r["method"])][float(r["x"])].append(float(r["value"]))
+        if r["condition"] == "rerun":
+            rerun[(r["metric"], r["mesh"], r["setting"])].append(float(r["value"]))
+        elif r["x"] and not r["condition"].startswith("same-seed"):
+            curves[(r["metric"], r["mesh"], r["setting"])][float(r["x"])].append(float(r["value"]))
     plt = figures.mpl()
     n = len(images)
     fig = plt.figure(figsize=(max(2.0 * n, 8), 5.2))

@@ -42,8 +42,8 @@ def rates_title(csv_path):
     for animal in ("horse", "cat", "lion", "all"):
         vals = {}
         for r in rows:
-            if r["mesh"] == animal and r["setting"] == "summary" and r["value"]:
-                vals[(r["method"], r["metric"])] = float(r["value"])
+            if r["mesh"] == animal and r["condition"] == "summary" and r["value"]:
+                vals[(r["setting"], r["metric"])] = float(r["value"])
         if ("pf", "success_rate") in vals and ("uniform", "success_rate") in vals:
             n = int(vals.get(("pf", "trials"), 0))
             parts.append(f"{animal} ({n}): success {vals[('pf', 'success_rate')]:.0%} vs {vals[('uniform', 'success_rate')]:.0%}, "

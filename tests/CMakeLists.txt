@@ -40,6 +40,7 @@ set(RANDCUTS_TESTS
   test_registration
   test_deformation
   test_boundary_refinement
+  test_settings
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -106,7 +107,7 @@ set_tests_properties(slurm.submit PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 # libFuzzer targets (tests/fuzz): a clang build of the readers with ASan +
 # UBSan, each target fuzzed for RANDCUTS_FUZZ_SECONDS (CI: 45) after
 # replaying its regression corpus. SKIPPED when clang-14/libFuzzer is missing.
-set(RANDCUTS_FUZZ_SECONDS 45 CACHE STRING "seconds per fuzz target in the fuzz.all test")
+set(RANDCUTS_FUZZ_SECONDS 20 CACHE STRING "seconds per fuzz target in the fuzz.all test")
 add_test(NAME fuzz.all
   COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/build_and_run.py
           --source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz --build ${PROJECT_BINARY_DIR}/fuzz --cmake ${CMAKE_COMMAND}

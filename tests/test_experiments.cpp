@@ -43,7 +43,7 @@ TEST(Experiments, ConvergenceWritesLongFormatAndResumes) {
   auto r = test::run_cli(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string csv = read_file(dir + "/out/convergence.csv");
-  EXPECT_EQ(csv.rfind("experiment,mesh,method,setting,x,seed,metric,value\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("experiment,mesh,method,setting,condition,x,seed,metric,value\n", 0), 0u);
   EXPECT_NE(csv.find(",max_error,"), std::string::npos);
   EXPECT_NE(csv.find(",iterations_to_5pct,"), std::string::npos);
   const Json meta = Json::parse(read_file(dir + "/out/convergence.json"));

@@ -5,7 +5,10 @@
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/cli_state.h"
+#include "harness/experiments/common.h"
 #include "harness/experiments/experiments.h"
+#include "harness/experiments/settings.h"
+#include "algorithms/options.h"
 
 #include <iostream>
 
@@ -13,8 +16,8 @@ namespace randcuts {
 
 void add_experiment_command(CLI::App& app, Registry& registry) {
   struct Args {
-    std::string name, out, methods, shard = "1/1", psb, poses;
-    std::vector<std::string> meshes, merge;
+    std::string name, out, methods, shard = "1/1", psb, poses, settings;
+    std::vector<std::string> meshes, merge, sets;
     unsigned long long seed = 1;
     int threads = 0;
     bool full = false, quiet = false;
@@ -27,7 +30,13 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
   cmd->footer(footer);
   cmd->add_option("name", a->name, "experiment name, or 'all'")->required();
   cmd->add_option("--out", a->out, "output folder (finished units are kept and skipped on re-runs)")->required();
-  cmd->add_option("--methods", a->methods, "comma-separated methods (default: the experiment's)");
+  cmd->add_option("--methods", a->methods,
+                  "comma-separated methods (default: the experiment's); with --settings, the labels to run");
+  cmd->add_option("--settings", a->settings,
+                  "settings file: a JSON array of {\"label\", \"method\", \"options\"} compared instead of the "
+                  "default methods (README \"Settings files\")");
+  cmd->add_option("--set", a->sets, "option key=value for the default or --methods methods (repeatable)")
+      ->allow_extra_args(false);
   cmd->add_option("--meshes", a->meshes, "mesh files instead of the experiment's defaults");
   cmd->add_option("--seed", a->seed, "random seed")->capture_default_str();
   cmd->add_flag("--full", a->full, "the paper-size run instead of the small default");
@@ -49,6 +58,16 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
     o.threads = a->threads;
     o.meshes = a->meshes;
     o.methods = split_list(a->methods);
+    o.method_options = parse_assignments(a->sets);
+    if (!a->settings.empty()) {
+      if (!o.method_options.empty()) throw InvalidArgumentError("give either --settings or --set (a setting carries its options)");
+      o.settings_file = a->settings;
+      o.settings = read_settings_file(a->settings, registry);  // every problem before any work starts
+      select_settings(o.settings, o.methods, a->settings);
+    }
+    for (const auto& m : o.methods) {
+      if (o.settings.empty() && !o.method_options.empty()) registry.resolve_checked(m, o.method_options);
+    }
     const ShardArg shard = parse_shard(a->shard);
     o.shard_index = shard.index;
     o.shard_count = shard.count;

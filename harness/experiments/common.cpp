@@ -10,6 +10,7 @@
 #include "datasets/synthetic_shapes.h"
 #include "algorithms/pipeline.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <mutex>
 
@@ -72,13 +73,37 @@ std::shared_ptr<PreparedMesh> prepared_from(const std::string& name, TriangleMes
   return m;
 }
 
+std::vector<MethodSetting> select_settings(const std::vector<MethodSetting>& all, const std::vector<std::string>& labels,
+                                           const std::string& experiment) {
+  if (labels.empty()) return all;
+  std::vector<MethodSetting> chosen;
+  for (const auto& name : labels) {
+    const auto it = std::find_if(all.begin(), all.end(), [&](const MethodSetting& s) { return s.label == name; });
+    if (it == all.end()) {
+      std::string known;
+      for (const auto& s : all) known += (known.empty() ? "" : ", ") + s.label;
+      throw InvalidArgumentError(experiment + ": unknown setting '" + name + "' (the settings are: " + known + ")");
+    }
+    chosen.push_back(*it);
+  }
+  return chosen;
+}
+
 std::vector<MethodSetting> method_settings(const ExperimentOptions& o, const std::vector<std::string>& defaults) {
+  if (!o.settings.empty()) return select_settings(o.settings, o.methods, o.settings_file);
   std::vector<MethodSetting> out;
   for (const auto& name : o.methods.empty() ? defaults : o.methods) {
-    o.methods_registry().get(name);  // validates the name
-    out.push_back({name, name, {}});
+    o.methods_registry().resolve_checked(name, o.method_options);  // unknown method, option or value
+    out.push_back({name, name, o.method_options});
   }
   return out;
+}
+
+std::string setting_key_suffix(const MethodSetting& s) {
+  if (s.method == s.label && s.overrides.empty()) return "";
+  std::string key = "|{" + s.method;
+  for (const auto& [k, v] : s.overrides) key += "," + k + "=" + v;
+  return key + "}";
 }
 
 namespace {

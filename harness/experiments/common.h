@@ -31,13 +31,16 @@ const PreparedMesh& mesh_with_faces(const std::string& path, int faces);
 // A mesh built in memory (noise, synthetic); not cached.
 std::shared_ptr<PreparedMesh> prepared_from(const std::string& name, TriangleMesh mesh);
 
-// A method with option overrides, e.g. {"mincut", {{"weight_noise", "0.3"}}}.
-struct MethodSetting {
-  std::string label;   // row's method/setting name
-  std::string method;  // registry name
-  std::map<std::string, std::string> overrides;
-};
+// The settings an experiment runs: --settings FILE (narrowed by --methods
+// labels) if given, else `defaults` or --methods, each with the --set options.
 std::vector<MethodSetting> method_settings(const ExperimentOptions& o, const std::vector<std::string>& defaults);
+// Picks settings by label (--methods with a settings list); unknown labels are errors.
+std::vector<MethodSetting> select_settings(const std::vector<MethodSetting>& all, const std::vector<std::string>& labels,
+                                           const std::string& experiment);
+// Appended to unit keys (not to seeds): "" for a method under its own name
+// with its defaults (the keys of earlier revisions), else "|{method,k=v,...}",
+// so a changed option never reuses a finished unit.
+std::string setting_key_suffix(const MethodSetting& s);
 
 // Results on persistent meshes are memoized by (mesh, method, options, samples, seed).
 PartitionResult partition_of(const Registry& registry, const PreparedMesh& m, const MethodSetting& method, int samples, uint64_t seed,

@@ -3,6 +3,7 @@
 #include "algorithms/errors.h"
 #include "datasets/synthetic_shapes.h"
 #include "harness/experiments/common.h"
+#include "harness/experiments/settings.h"
 
 namespace randcuts {
 
@@ -57,7 +58,7 @@ Experiment convergence_experiment() {
                                std::to_string(reference_samples) + "|" + std::to_string(run_samples) + "|" +
                                std::to_string(o.seed);
         ExperimentUnit u;
-        u.key = id;
+        u.key = id + setting_key_suffix(m);
         u.label = m.label + " on " + path;
         u.run = [=] {
           const PreparedMesh& pm = prepared_mesh(path, faces);
@@ -83,6 +84,7 @@ Experiment convergence_experiment() {
         plan.units.push_back(std::move(u));
       }
     }
+    plan.settings["settings"] = settings_json(methods);
     return plan;
   };
   return e;

@@ -8,6 +8,7 @@
 #include "algorithms/progress.h"
 #include "datasets/psb.h"
 #include "harness/experiments/common.h"
+#include "harness/experiments/settings.h"
 
 #include <algorithm>
 #include <map>
@@ -106,7 +107,7 @@ Experiment deformation_experiment() {
       const std::string key = "deformation|" + std::to_string(id) + "|" + pf_method.label + "|" + std::to_string(samples) +
                               "|" + std::to_string(working_faces) + "|" + std::to_string(o.seed);
       ExperimentUnit u;
-      u.key = key;
+      u.key = key + setting_key_suffix(pf_method);
       u.label = "PSB model " + std::to_string(id);
       u.run = [=] {
         const PsbDataset ds = load_psb(o.psb_dir);
@@ -206,6 +207,7 @@ Experiment deformation_experiment() {
       plan.units.push_back(std::move(u));
     }
     if (plan.units.empty()) throw InvalidArgumentError("deformation: none of the models is in " + o.psb_dir);
+    plan.settings["settings"] = settings_json(methods);
     return plan;
   };
   e.derive = [](const std::vector<ExperimentRow>& rows) {
@@ -214,7 +216,7 @@ Experiment deformation_experiment() {
     for (const auto& r : rows) {
       if (r.metric == "mean_non_rigidity" || r.metric == "limb_non_rigidity" || r.metric == "bend_share_high_pf" ||
           r.metric == "high_pf_edge_share") {
-        by[{r.method, r.x, r.metric}].push_back(r.value);
+        by[{r.setting, r.x, r.metric}].push_back(r.value);
       }
     }
     std::vector<ExperimentRow> out;

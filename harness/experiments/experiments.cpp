@@ -5,6 +5,7 @@
 #include "algorithms/options.h"
 #include "algorithms/progress.h"
 #include "algorithms/resources.h"
+#include "harness/experiments/common.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -65,8 +66,9 @@ Json rows_json(const std::string& key, const std::vector<ExperimentRow>& rows, d
   Json list = Json::array();
   for (const auto& r : rows) {
     list.push_back({{"mesh", r.mesh},
-                    {"method", r.method},
                     {"setting", r.setting},
+                    {"condition", r.condition},
+                    {"method", r.method},
                     {"x", std::isnan(r.x) ? Json(nullptr) : Json(r.x)},
                     {"seed", r.seed},
                     {"metric", r.metric},
@@ -80,8 +82,14 @@ bool unit_done(const fs::path& p, const std::string& key) { return json_file_has
 ExperimentRow row_from_json(const Json& r) {
   ExperimentRow row;
   row.mesh = r.at("mesh");
-  row.method = r.at("method");
-  row.setting = r.at("setting");
+  if (r.contains("condition")) {
+    row.setting = r.at("setting");
+    row.condition = r.at("condition");
+    row.method = r.at("method");
+  } else {  // a unit file of an earlier revision: its "method" was the label, its "setting" the condition
+    row.setting = r.at("method");
+    row.condition = r.at("setting");
+  }
   row.x = r.at("x").is_null() ? std::numeric_limits<double>::quiet_NaN() : r.at("x").get<double>();
   row.seed = r.at("seed");
   row.metric = r.at("metric");
@@ -91,12 +99,13 @@ ExperimentRow row_from_json(const Json& r) {
 
 std::string csv_line(const std::string& experiment, const ExperimentRow& r) {
   return experiment + "," + csv_escape(r.mesh) + "," + csv_escape(r.method) + "," + csv_escape(r.setting) + "," +
+         csv_escape(r.condition) + "," +
          (std::isnan(r.x) ? "" : format_double(r.x)) + "," + std::to_string(r.seed) + "," + csv_escape(r.metric) +
          "," + (std::isfinite(r.value) ? format_double(r.value) : "") + "\n";
 }
 
 void write_outputs(const Experiment& e, const ExperimentOptions& o, const ExperimentPlan& plan, int missing) {
-  std::string csv = "experiment,mesh,method,setting,x,seed,metric,value\n";
+  std::string csv = "experiment,mesh,method,setting,condition,x,seed,metric,value\n";
   double seconds = 0;
   std::vector<ExperimentRow> all;
   for (const auto& u : plan.units) {
@@ -110,7 +119,19 @@ void write_outputs(const Experiment& e, const ExperimentOptions& o, const Experi
     const std::vector<ExperimentRow> derived = e.derive(all);
     all.insert(all.end(), derived.begin(), derived.end());
   }
-  for (const auto& r : all) csv += csv_line(e.name, r);
+  // The method column: the registry name behind each setting's label (a row
+  // whose label names no setting, e.g. the benchmark's humans, keeps the label).
+  std::map<std::string, std::string> method_of;
+  if (plan.settings.contains("settings")) {
+    for (const auto& s : plan.settings["settings"]) method_of[s.at("label").get<std::string>()] = s.at("method");
+  }
+  for (auto& r : all) {
+    if (r.method.empty()) {
+      const auto it = method_of.find(r.setting);
+      r.method = it != method_of.end() ? it->second : r.setting;
+    }
+    csv += csv_line(e.name, r);
+  }
   write_file_atomic((fs::path(o.out) / (e.name + ".csv")).string(), csv);
   Json meta = provenance_json(o.command_line, o.methods_registry());
   meta["experiment"] = e.name;
@@ -120,6 +141,8 @@ void write_outputs(const Experiment& e, const ExperimentOptions& o, const Experi
                      {"seed", o.seed},
                      {"full", o.full},
                      {"threads", o.threads},
+                     {"settings_file", o.settings_file.empty() ? Json(nullptr) : file_record(o.settings_file)},
+                     {"set", o.method_options},
                      {"shard", std::to_string(o.shard_index + 1) + "/" + std::to_string(o.shard_count)}};
   meta["settings"] = plan.settings;
   meta["inputs"] = plan.inputs;

@@ -4,9 +4,10 @@
 // can be split across machines (--shard i/n) and merged afterwards.
 //
 // Output: <out>/<experiment>.csv in long format
-//   experiment,mesh,method,setting,x,seed,metric,value
-// (one row per mesh x method x setting x seed x metric; x is the setting's
-// number where it has one: iteration, σ, face count, ...), and
+//   experiment,mesh,method,setting,condition,x,seed,metric,value
+// (one row per mesh x setting x condition x seed x metric; `setting` is the
+// label of a method with its options, `method` its registry name, x the
+// condition's number where it has one: iteration, σ, face count, ...), and
 // <out>/<experiment>.json with provenance (revision, options, seeds, dataset,
 // file hashes).
 #pragma once
@@ -25,8 +26,21 @@
 
 namespace randcuts {
 
+// A method with option overrides under a label, e.g.
+// {"mincut+edge-noise-0.3", "mincut", {{"weight_noise", "0.3"}}}.
+struct MethodSetting {
+  std::string label;   // the CSV `setting` column
+  std::string method;  // registry name
+  std::map<std::string, std::string> overrides;
+};
+
 struct ExperimentOptions {
-  std::vector<std::string> methods;  // empty = the experiment's default
+  std::vector<std::string> methods;  // empty = the experiment's default (with settings: labels to run)
+  // Labelled settings from --settings FILE (validated): they replace the
+  // experiment's default methods; settings_file is recorded in provenance.
+  std::vector<MethodSetting> settings;
+  std::string settings_file;
+  std::map<std::string, std::string> method_options;  // --set key=value, for the default or --methods methods
   std::vector<std::string> meshes;   // empty = the experiment's default
   uint64_t seed = 1;
   bool full = false;                 // the paper-size run instead of the small default
@@ -41,12 +55,16 @@ struct ExperimentOptions {
   const Registry& methods_registry() const;  // *registry, or InvalidArgumentError
 };
 
+// One CSV row: experiment,mesh,method,setting,condition,x,seed,metric,value.
 struct ExperimentRow {
-  std::string mesh, method, setting;
+  std::string mesh;
+  std::string setting;    // the setting's label (a method name, or a label of a settings file)
+  std::string condition;  // what varies within the experiment (noise level, category, "rerun", ...)
   double x = std::numeric_limits<double>::quiet_NaN();
   uint64_t seed = 0;
   std::string metric;
   double value = 0;
+  std::string method = {};  // registry name; filled from the plan's settings when empty
 };
 
 struct ExperimentUnit {

@@ -8,6 +8,7 @@
 #include "algorithms/errors.h"
 #include "datasets/psb.h"
 #include "harness/experiments/common.h"
+#include "harness/experiments/settings.h"
 
 #include <map>
 #include <set>
@@ -56,7 +57,7 @@ Experiment intra_class_experiment() {
           const std::string key = "intra|" + std::to_string(id) + "|" + m.label + "|" + std::to_string(samples) + "|" +
                                   std::to_string(o.seed);
           ExperimentUnit u;
-          u.key = key;
+          u.key = key + setting_key_suffix(m);
           u.label = m.label + " on PSB model " + std::to_string(id);
           u.run = [=] {
             const uint64_t seed = unit_seed(o.seed, key);
@@ -66,20 +67,21 @@ Experiment intra_class_experiment() {
             double c = 0;
             const auto cuts = most_consistent_cuts(pm.graph, pf, top);
             for (const auto& cut : cuts) c += cut.consistency / cuts.size();
-            rows.push_back({std::to_string(id), m.label, rows.front().setting, double(id), seed, "top_cut_consistency", c});
+            rows.push_back({std::to_string(id), m.label, rows.front().condition, double(id), seed, "top_cut_consistency", c});
             return rows;
           };
           plan.units.push_back(std::move(u));
         }
       }
     }
+    plan.settings["settings"] = settings_json(methods);
     return plan;
   };
   e.derive = [](const std::vector<ExperimentRow>& rows) {
     // (method, class, metric) -> values over the class's meshes
     std::map<std::tuple<std::string, std::string, std::string>, std::vector<double>> by;
     for (const auto& r : rows) {
-      if (std::isfinite(r.value)) by[{r.method, r.setting, r.metric}].push_back(r.value);
+      if (std::isfinite(r.value)) by[{r.setting, r.condition, r.metric}].push_back(r.value);
     }
     std::vector<ExperimentRow> out;
     std::map<std::pair<std::string, std::string>, std::pair<std::vector<double>, std::vector<double>>> spread;

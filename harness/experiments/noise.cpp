@@ -7,6 +7,7 @@
 // own setting.
 #include "algorithms/errors.h"
 #include "harness/experiments/common.h"
+#include "harness/experiments/settings.h"
 #include "algorithms/metrics.h"
 
 #include <limits>
@@ -70,7 +71,7 @@ Experiment noise_experiment() {
         const std::string id = "noise|" + path + "|" + m.label + "|" + std::to_string(noise_seeds) + "|" +
                                std::to_string(k) + "|" + std::to_string(o.seed);
         ExperimentUnit u;
-        u.key = id + "|rerun-baseline";  // the seed stays that of `id`
+        u.key = id + "|rerun-baseline" + setting_key_suffix(m);  // the seed stays that of `id`
         u.label = m.label + " on " + path;
         u.run = [=] {
           const PreparedMesh& clean = prepared_mesh(path, faces);
@@ -121,6 +122,7 @@ Experiment noise_experiment() {
         plan.units.push_back(std::move(u));
       }
     }
+    plan.settings["settings"] = settings_json(methods);
     return plan;
   };
   return e;

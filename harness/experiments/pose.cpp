@@ -7,6 +7,7 @@
 #include "datasets/psb.h"
 #include "harness/evaluation/evaluation.h"
 #include "harness/experiments/common.h"
+#include "harness/experiments/settings.h"
 #include "algorithms/metrics.h"
 
 #include <algorithm>
@@ -100,7 +101,7 @@ Experiment pose_experiment() {
           std::string id = "pose|" + animal + "|" + m.label + "|" + std::to_string(samples) + "|" + std::to_string(o.seed);
           for (const auto& f : files) id += "|" + f;
           ExperimentUnit u;
-          u.key = id + "|rerun-baseline";  // the seed stays that of `id`
+          u.key = id + "|rerun-baseline" + setting_key_suffix(m);  // the seed stays that of `id`
           u.label = m.label + " on " + std::to_string(files.size()) + " " + animal + " poses";
           u.run = [=] {
             const uint64_t seed = unit_seed(o.seed, id);
@@ -156,7 +157,7 @@ Experiment pose_experiment() {
             const std::string key = "pose-psb|" + std::to_string(id) + "|" + m.label + "|" + std::to_string(samples) +
                                     "|" + std::to_string(o.seed);
             ExperimentUnit u;
-            u.key = key;
+            u.key = key + setting_key_suffix(m);
             u.label = m.label + " on PSB model " + std::to_string(id);
             u.run = [=] { return psb_agreement_rows(o, id, m, samples, unit_seed(o.seed, key)); };
             plan.units.push_back(std::move(u));
@@ -167,6 +168,7 @@ Experiment pose_experiment() {
     if (plan.units.empty()) {
       throw InvalidArgumentError("pose: no pose sets or benchmark data (set RANDCUTS_DATA_DIR, or --poses/--psb)");
     }
+    plan.settings["settings"] = settings_json(methods);
     return plan;
   };
   return e;

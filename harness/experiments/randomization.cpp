@@ -5,28 +5,12 @@
 #include "algorithms/errors.h"
 #include "algorithms/options.h"
 #include "harness/experiments/common.h"
+#include "harness/experiments/settings.h"
 
 #include <limits>
 #include <set>
 
 namespace randcuts {
-
-std::vector<MethodSetting> randomization_settings(bool full) {
-  std::vector<MethodSetting> s = {
-      {"mincut", "mincut", {}},
-      {"mincut+edge-noise-0.3", "mincut", {{"weight_noise", "0.3"}}},
-      {"mincut+s-in-[0.02,0.1]", "mincut", {{"s", "0.02"}, {"s_max", "0.1"}}},
-      {"kmeans+k-in-[5,15]", "kmeans", {{"k", "5"}, {"k_max", "15"}}},
-      {"hierarchical+k-in-[5,15]", "hierarchical", {{"k", "5"}, {"k_max", "15"}}},
-      {"mixture", "mixture", {}},
-  };
-  if (full) {
-    s.push_back({"mincut+edge-noise-1.0", "mincut", {{"weight_noise", "1"}}});
-    s.push_back({"kmeans", "kmeans", {}});
-    s.push_back({"hierarchical", "hierarchical", {}});
-  }
-  return s;
-}
 
 Experiment randomization_experiment() {
   Experiment e;
@@ -35,30 +19,21 @@ Experiment randomization_experiment() {
                   "benchmark agreement (paper sections 5 and 8)";
   e.plan = [](const ExperimentOptions& o) {
     ExperimentPlan plan;
-    std::vector<MethodSetting> settings = randomization_settings(o.full);
-    if (!o.methods.empty()) {  // --methods picks settings by label
-      std::vector<MethodSetting> chosen;
-      for (const auto& name : o.methods) {
-        bool found = false;
-        for (const auto& s : settings) {
-          if (s.label == name) {
-            chosen.push_back(s);
-            found = true;
-          }
-        }
-        if (!found) throw InvalidArgumentError("randomization: unknown setting '" + name + "'");
-      }
-      settings = chosen;
+    // The strategies compared: --settings FILE, else the file shipped with the
+    // program (harness/experiments/settings/randomization[-full].json).
+    if (!o.method_options.empty()) {
+      throw InvalidArgumentError("randomization: --set does not apply (its settings carry their options; use --settings FILE)");
     }
+    std::vector<MethodSetting> all = o.settings;
+    std::string source = o.settings_file;
+    if (all.empty()) {
+      source = builtin_settings_file(o.full ? "randomization-full" : "randomization");
+      all = read_settings_file(source, o.methods_registry());
+    }
+    const std::vector<MethodSetting> settings = select_settings(all, o.methods, "randomization");
     const int samples = o.full ? 400 : 100, noise_seeds = o.full ? 5 : 2, top = 5;
     const double sigma = 0.1;
-    Json labels = Json::array();
-    for (const auto& s : settings) {
-      Json ov = Json::object();
-      for (const auto& [k, v] : s.overrides) ov[k] = v;
-      labels.push_back({{"label", s.label}, {"method", s.method}, {"options", ov}});
-    }
-    plan.settings = {{"settings", labels}, {"samples", samples}, {"noise_sigma", sigma}, {"noise_seeds", noise_seeds},
+    plan.settings = {{"settings", settings_json(settings)}, {"settings_file", file_record(source)}, {"samples", samples}, {"noise_sigma", sigma}, {"noise_seeds", noise_seeds},
                      {"seeds", "noise and pose comparisons sample the second mesh with an independent seed; "
                                "'same-seed ...' rows use one seed for both; 'rerun ...' rows compare a mesh with "
                                "itself under the independent seed (the sampling-noise baseline)"}};
@@ -78,7 +53,7 @@ Experiment randomization_experiment() {
         const std::string key = "rand-noise|" + s.label + "|" + path + "|" + std::to_string(samples) + "|" +
                                 std::to_string(noise_seeds) + "|" + std::to_string(o.seed);
         ExperimentUnit u;
-        u.key = key + "|rerun-baseline";  // the seed stays that of `key`
+        u.key = key + "|rerun-baseline" + setting_key_suffix(s);  // the seed stays that of `key`
         u.label = s.label + ": noise on " + path;
         u.run = [=] {
           const PreparedMesh& clean = prepared_mesh(path, 2000);
@@ -109,7 +84,7 @@ Experiment randomization_experiment() {
         std::string key = "rand-pose|" + s.label + "|" + std::to_string(samples) + "|" + std::to_string(o.seed);
         for (const auto& f : horse) key += "|" + f;
         ExperimentUnit u;
-        u.key = key + "|rerun-baseline";
+        u.key = key + "|rerun-baseline" + setting_key_suffix(s);
         u.label = s.label + ": horse poses";
         u.run = [=] {
           const uint64_t seed = unit_seed(o.seed, key);
@@ -149,7 +124,7 @@ Experiment randomization_experiment() {
         const std::string key = "rand-psb|" + s.label + "|" + std::to_string(id) + "|" + std::to_string(samples) + "|" +
                                 std::to_string(o.seed);
         ExperimentUnit u;
-        u.key = key;
+        u.key = key + setting_key_suffix(s);
         u.label = s.label + ": PSB model " + std::to_string(id);
         u.run = [=] {
           std::vector<ExperimentRow> rows = psb_agreement_rows(o, id, s, samples, unit_seed(o.seed, key));

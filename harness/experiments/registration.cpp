@@ -6,6 +6,7 @@
 #include "algorithms/parallel.h"
 #include "algorithms/registration.h"
 #include "harness/experiments/common.h"
+#include "harness/experiments/settings.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -87,7 +88,7 @@ Experiment registration_experiment() {
           const std::string key = "registration|" + animal + "|" + source + "|" + target + "|" + pf_method.label + "|" +
                                   std::to_string(samples) + "|" + std::to_string(trials) + "|" + std::to_string(o.seed);
           ExperimentUnit u;
-          u.key = key;
+          u.key = key + setting_key_suffix(pf_method);
           u.label = animal + " " + std::filesystem::path(source).stem().string() + " -> " +
                     std::filesystem::path(target).stem().string();
           u.run = [=] {
@@ -139,6 +140,7 @@ Experiment registration_experiment() {
       }
     }
     if (plan.units.empty()) throw InvalidArgumentError("registration: no animal has two poses in " + o.poses_dir);
+    plan.settings["settings"] = settings_json(methods);
     return plan;
   };
   e.derive = [](const std::vector<ExperimentRow>& rows) {
@@ -146,8 +148,8 @@ Experiment registration_experiment() {
     std::map<std::pair<std::string, std::string>, std::map<std::string, std::vector<double>>> by;
     for (const auto& r : rows) {
       if (r.metric != "success" && r.metric != "success_absolute" && r.metric != "flipped" && r.metric != "error") continue;
-      by[{r.mesh, r.method}][r.metric].push_back(r.value);
-      by[{"all", r.method}][r.metric].push_back(r.value);
+      by[{r.mesh, r.setting}][r.metric].push_back(r.value);
+      by[{"all", r.setting}][r.metric].push_back(r.value);
     }
     std::vector<ExperimentRow> out;
     for (const auto& [key, metrics] : by) {

@@ -14,6 +14,7 @@
 // kept as its own setting.
 #include "algorithms/errors.h"
 #include "harness/experiments/common.h"
+#include "harness/experiments/settings.h"
 #include "algorithms/metrics.h"
 
 #include <limits>
@@ -100,7 +101,7 @@ Experiment tessellation_experiment() {
           const std::string id = "tessellation|" + path + "|" + m.label + "|" + std::to_string(level) + "|" +
                                  std::to_string(k) + "|" + std::to_string(o.seed);
           ExperimentUnit u;
-          u.key = id + "|rerun-baseline";
+          u.key = id + "|rerun-baseline" + setting_key_suffix(m);
           u.label = m.label + " at " + std::to_string(level) + " faces";
           u.run = [=] {
             const uint64_t seed = unit_seed(o.seed, "tessellation|" + path + "|" + m.label);
@@ -136,7 +137,7 @@ Experiment tessellation_experiment() {
               rows.push_back(rows[rows.size() - 3]);
               rows.push_back(rows[rows.size() - 3]);
               for (size_t i = rows.size() - 3; i < rows.size(); ++i) {
-                rows[i].setting = "rerun";
+                rows[i].condition = "rerun";
                 rows[i].x = std::numeric_limits<double>::quiet_NaN();
               }
             } else {
@@ -148,6 +149,7 @@ Experiment tessellation_experiment() {
         }
       }
     }
+    plan.settings["settings"] = settings_json(methods);
     return plan;
   };
   return e;

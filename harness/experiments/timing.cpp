@@ -7,6 +7,7 @@
 #include "algorithms/random.h"
 #include "datasets/synthetic_shapes.h"
 #include "harness/experiments/common.h"
+#include "harness/experiments/settings.h"
 #include "algorithms/progress.h"
 
 #include <map>
@@ -39,7 +40,7 @@ Experiment timing_experiment() {
                                std::to_string(per_sample_runs) + "|" + (pf400 ? "pf" : "") + "|" +
                                std::to_string(o.seed);
         ExperimentUnit u;
-        u.key = id;
+        u.key = id + setting_key_suffix(m);
         u.label = m.label + " at " + std::to_string(faces) + " faces";
         u.run = [=] {
           const PreparedMesh& pm = mesh_with_faces(path, faces);
@@ -61,13 +62,14 @@ Experiment timing_experiment() {
         plan.units.push_back(std::move(u));
       }
     }
+    plan.settings["settings"] = settings_json(methods);
     return plan;
   };
   // Least-squares slope of log(seconds) against log(faces), per method and metric.
   e.derive = [](const std::vector<ExperimentRow>& rows) {
     std::map<std::pair<std::string, std::string>, std::vector<std::pair<double, double>>> series;
     for (const auto& r : rows) {
-      if (r.value > 0 && r.x > 0) series[{r.method, r.metric}].emplace_back(std::log(r.x), std::log(r.value));
+      if (r.value > 0 && r.x > 0) series[{r.setting, r.metric}].emplace_back(std::log(r.x), std::log(r.value));
     }
     std::vector<ExperimentRow> out;
     for (const auto& [key, pts] : series) {
@@ -86,7 +88,7 @@ Experiment timing_experiment() {
       }
       ExperimentRow r;
       r.mesh = "fit";
-      r.method = key.first;
+      r.setting = key.first;
       r.metric = "growth_exponent_" + key.second;
       r.value = sxx > 0 ? sxy / sxx : std::numeric_limits<double>::quiet_NaN();
       out.push_back(r);

@@ -44,9 +44,9 @@ def mean(v):
 def registration_tables(rows):
     trials = defaultdict(lambda: defaultdict(list))  # (animal, sampling) -> metric -> values
     for r in rows:
-        if r["setting"] == "summary":
+        if r["condition"] == "summary":
             continue
-        for key in ((r["mesh"], r["method"]), ("all", r["method"])):
+        for key in ((r["mesh"], r["setting"]), ("all", r["setting"])):
             trials[key][r["metric"]].append(value(r))
     animals = [a for a in ("horse", "cat", "lion", "all") if (a, "pf") in trials]
     header = ["Animal", "Trials", "Success PF", "Success uniform", "Flips PF", "Flips uniform",
@@ -61,8 +61,8 @@ def registration_tables(rows):
     # Paired outcomes: where exactly one of the two samplings succeeds.
     by_trial = defaultdict(dict)
     for r in rows:
-        if r["metric"] == "success" and r["setting"] != "summary":
-            by_trial[(r["mesh"], r["setting"])][r["method"]] = value(r)
+        if r["metric"] == "success" and r["condition"] != "summary":
+            by_trial[(r["mesh"], r["condition"])][r["setting"]] = value(r)
     paired = defaultdict(lambda: [0, 0])
     for (animal, _), d in by_trial.items():
         if "pf" in d and "uniform" in d and d["pf"] != d["uniform"]:
@@ -81,9 +81,9 @@ def deformation_tables(rows):
         if r["mesh"] == "all" or not r["x"]:
             continue
         models.add(r["mesh"])
-        by[(r["method"], float(r["x"]), r["metric"])].append(value(r))
+        by[(r["setting"], float(r["x"]), r["metric"])].append(value(r))
         if float(r["x"]) == 60 and r["metric"] == "mean_non_rigidity":
-            by_class[(r["setting"], r["method"])].append(value(r))
+            by_class[(r["condition"], r["setting"])].append(value(r))
     angles = sorted({k[1] for k in by})
     methods = [m for m in METHODS if any(k[0] == m for k in by)]
     header = ["Method", "Angle", "Mean non-rigidity", "Limb non-rigidity", "Max non-rigidity",

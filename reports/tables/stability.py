@@ -52,9 +52,9 @@ def main(argv=None):
         by = defaultdict(dict)
         for r in conv:
             if r["metric"] in ("iterations_to_5pct", "iterations_to_1pct", "seconds_per_sample"):
-                by[(r["mesh"], r["method"])][r["metric"]] = value(r)
+                by[(r["mesh"], r["setting"])][r["metric"]] = value(r)
             if r["metric"] == "max_error" and r["x"]:
-                last = by[(r["mesh"], r["method"])]
+                last = by[(r["mesh"], r["setting"])]
                 if float(r["x"]) >= last.get("_x", -1):
                     last["_x"], last["final_max"] = float(r["x"]), value(r)
         header = ["Mesh", "Method", "Iterations to 5%", "Iterations to 1%", "Max error at last iteration", "ms / sample"]
@@ -76,11 +76,11 @@ def main(argv=None):
         for r in rows:
             if r["metric"] not in ("pf_correlation", "rand_index") or value(r) is None:
                 continue
-            key = (r["mesh"], r["method"], r["metric"])
-            if r["setting"] == "rerun":
+            key = (r["mesh"], r["setting"], r["metric"])
+            if r["condition"] == "rerun":
                 rerun[key].append(value(r))
             elif r["x"]:
-                variant = "same" if r["setting"].startswith("same-seed") else "independent"
+                variant = "same" if r["condition"].startswith("same-seed") else "independent"
                 by[key + (variant,)].append((float(r["x"]), value(r)))
                 xs.add(float(r["x"]))
         xs = sorted(xs, reverse=(name == "tessellation"))
@@ -119,14 +119,14 @@ def main(argv=None):
         for r in pose:
             if r["metric"] in ("pf_correlation", "top_cut_agreement", "ri_vs_humans") and value(r) is not None:
                 if r["metric"] == "ri_vs_humans":
-                    key, variant = r["setting"], ""
-                elif r["setting"].startswith("rerun"):
+                    key, variant = r["condition"], ""
+                elif r["condition"].startswith("rerun"):
                     key, variant = r["mesh"], "rerun"
-                elif r["setting"].startswith("same-seed"):
+                elif r["condition"].startswith("same-seed"):
                     key, variant = r["mesh"], "same"
                 else:
                     key, variant = r["mesh"], "independent"
-                by[(key, r["method"], r["metric"], variant)].append(value(r))
+                by[(key, r["setting"], r["metric"], variant)].append(value(r))
         header = ["Pose set / class", "Method", "Measure", "Mean", "Min", "Max", "N", "Re-run", "Mean / re-run", "Same seed"]
         body = []
         for (k, m, me, variant), v in sorted(by.items()):
@@ -150,9 +150,9 @@ def main(argv=None):
         summary = []
         for r in intra:
             if r["mesh"] == "class":
-                cls[(r["setting"], r["method"])][r["metric"]] = value(r)
+                cls[(r["condition"], r["setting"])][r["metric"]] = value(r)
             if r["mesh"] == "summary" and r["metric"].endswith("_ratio"):
-                summary.append([r["method"], r["metric"].replace("_std_ratio", ""), fmt(value(r), 2)])
+                summary.append([r["setting"], r["metric"].replace("_std_ratio", ""), fmt(value(r), 2)])
         header = ["Class", "Method", "RI mean", "RI std", "Top-cut consistency mean", "Top-cut consistency std"]
         body = [[c, m, fmt(v.get("ri_vs_humans_mean")), fmt(v.get("ri_vs_humans_std")),
                  fmt(v.get("top_cut_consistency_mean")), fmt(v.get("top_cut_consistency_std"))]
@@ -171,21 +171,21 @@ def main(argv=None):
         for r in rnd:
             if value(r) is None:
                 continue
-            same = r["setting"].startswith("same-seed")
-            setting = r["setting"][len("same-seed "):] if same else r["setting"]
+            same = r["condition"].startswith("same-seed")
+            setting = r["condition"][len("same-seed "):] if same else r["condition"]
             tag = " same seed" if same else ""
             if r["metric"] == "pf_correlation" and setting.startswith("noise"):
-                by[(r["method"], f"noise {r['mesh']}{tag}")].append(value(r))
+                by[(r["setting"], f"noise {r['mesh']}{tag}")].append(value(r))
             elif r["metric"] == "pf_correlation" and setting == "rerun":
-                by[(r["method"], f"rerun {r['mesh']}")].append(value(r))
+                by[(r["setting"], f"rerun {r['mesh']}")].append(value(r))
             elif setting.startswith("rerun pose"):
-                by[(r["method"], "pose corr rerun" if r["metric"] == "pf_correlation" else "pose cuts rerun")].append(value(r))
+                by[(r["setting"], "pose corr rerun" if r["metric"] == "pf_correlation" else "pose cuts rerun")].append(value(r))
             elif r["metric"] == "pf_correlation":
-                by[(r["method"], f"pose corr{tag}")].append(value(r))
+                by[(r["setting"], f"pose corr{tag}")].append(value(r))
             elif r["metric"] == "top_cut_agreement":
-                by[(r["method"], f"pose cuts{tag}")].append(value(r))
+                by[(r["setting"], f"pose cuts{tag}")].append(value(r))
             elif r["metric"] == "ri_vs_humans":
-                by[(r["method"], "benchmark RI")].append(value(r))
+                by[(r["setting"], "benchmark RI")].append(value(r))
         # Stability as a fraction of the re-run baseline.
         for (method, col) in list(by):
             if col.startswith("noise ") and not col.endswith("same seed"):

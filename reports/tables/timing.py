@@ -28,9 +28,9 @@ def main(argv=None):
     fits = {}
     for r in rows:
         if r["mesh"] == "fit":
-            fits[(r["method"], r["metric"].replace("growth_exponent_", ""))] = float(r["value"])
+            fits[(r["setting"], r["metric"].replace("growth_exponent_", ""))] = float(r["value"])
         elif r["x"] and r["value"]:
-            cell[(r["method"], r["metric"])][int(float(r["x"]))] = float(r["value"])
+            cell[(r["setting"], r["metric"])][int(float(r["x"]))] = float(r["value"])
             faces.add(int(float(r["x"])))
     faces = sorted(faces)
     header = ["Method", "Quantity"] + [f"{f // 1000}K" if f >= 1000 else str(f) for f in faces] + ["Exponent"]

@@ -20,7 +20,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CLI = os.environ.get("RANDCUTS_CLI", os.path.join(ROOT, "build", "bin", "randcuts"))
 SKIPPED = 77
-COLUMNS = ["experiment", "mesh", "method", "setting", "x", "seed", "metric", "value"]
+COLUMNS = ["experiment", "mesh", "method", "setting", "condition", "x", "seed", "metric", "value"]
 NEEDS_PSB = {"intra-class", "deformation"}
 NEEDS_POSES = {"registration"}
 
@@ -48,7 +48,11 @@ def run_one(name, out_root):
     out = os.path.join(out_root, name)
     shutil.rmtree(out, ignore_errors=True)
     t = time.time()
-    r = subprocess.run([CLI, "experiment", name, "--out", out], capture_output=True, text=True)
+    # RANDCUTS_CI_EXPERIMENT_SHARD=i/n (the sanitizer pass): only every n-th
+    # unit, so every experiment's code runs under ASan within CI's time.
+    shard = os.environ.get("RANDCUTS_CI_EXPERIMENT_SHARD", "")
+    r = subprocess.run([CLI, "experiment", name, "--out", out] + (["--shard", shard] if shard else []),
+                       capture_output=True, text=True)
     print(f"{name}: exit {r.returncode} in {time.time() - t:.0f} s")
     if r.returncode != 0:
         print(r.stderr[-4000:])
@@ -64,7 +68,12 @@ def run_one(name, out_root):
         problems.append(f"columns {header}")
     if not rows:
         problems.append("no rows")
-    if meta.get("units_missing") != 0:
+    if shard:
+        i, n = (int(v) for v in shard.split("/"))
+        mine = len(range(i - 1, meta.get("units", 0), n))
+        if meta.get("units_missing") != meta.get("units", 0) - mine:
+            problems.append(f"units_missing={meta.get('units_missing')} of {meta.get('units')} (shard {shard})")
+    elif meta.get("units_missing") != 0:
         problems.append(f"units_missing={meta.get('units_missing')}")
     if "git_revision" not in meta:
         problems.append("no provenance")

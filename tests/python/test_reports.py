@@ -17,7 +17,14 @@ REPORTS = os.path.join(ROOT, "reports")
 PY = sys.executable
 
 
+OLD_LONG = ["experiment", "mesh", "method", "setting", "x", "seed", "metric", "value"]
+LONG = ["experiment", "mesh", "method", "setting", "condition", "x", "seed", "metric", "value"]
+
+
 def write_csv(path, header, rows):
+    if header == OLD_LONG:  # rows written as (experiment, mesh, method, condition, ...): label = method
+        header = LONG
+        rows = [tuple(r[:3]) + (r[2],) + tuple(r[3:]) for r in rows]
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(header)
