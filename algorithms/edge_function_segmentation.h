@@ -28,7 +28,9 @@ struct EdgeFunctionSegmentationOptions {
   EdgeFunctionCutCost cut_cost = EdgeFunctionCutCost::Concavity;
   int num_segments = 0;   // K; 0 = automatic
   int max_segments = 20;  // bound for automatic K
-  AutoStopRule auto_rule; // applied to the greedy hierarchy read top-down
+  // Applied to the greedy hierarchy read top-down; the cost-growth rule (the
+  // split-cost threshold is calibrated for §7.2's partition-function splits).
+  AutoStopRule auto_rule{AutoStopKind::CostGrowth};
 };
 
 struct EdgeFunctionSegmentationResult {

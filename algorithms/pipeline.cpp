@@ -108,7 +108,10 @@ SegmentPipelineResult segment_mesh(const TriangleMesh& mesh, const DualGraph& gr
   return r;
 }
 
-Json auto_rule_json(const AutoStopRule& rule) { return {{"cost_growth", rule.cost_growth}}; }
+Json auto_rule_json(const AutoStopRule& rule) {
+  if (rule.kind == AutoStopKind::CostGrowth) return {{"rule", "cost-growth"}, {"cost_growth", rule.cost_growth}};
+  return {{"rule", "split-cost"}, {"max_split_cost", rule.max_split_cost}};
+}
 
 Json split_records_json(const std::vector<SplitRecord>& records, bool measures) {
   Json splits = Json::array();

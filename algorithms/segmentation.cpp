@@ -157,9 +157,24 @@ std::vector<int> labels_after_splits(const DualGraph& graph, const HierarchicalS
   return labels;
 }
 
+AutoStopKind parse_auto_stop_kind(const std::string& name) {
+  if (name == "split-cost") return AutoStopKind::SplitCost;
+  if (name == "cost-growth") return AutoStopKind::CostGrowth;
+  throw InvalidArgumentError("unknown automatic-K rule '" + name + "' (split-cost or cost-growth)");
+}
+
+std::string to_string(AutoStopKind kind) { return kind == AutoStopKind::SplitCost ? "split-cost" : "cost-growth"; }
+
 int choose_num_segments(const std::vector<SplitRecord>& splits, int components, const AutoStopRule& rule) {
   int accepted = 0;
   if (splits.empty()) return components;
+  if (rule.kind == AutoStopKind::SplitCost) {
+    for (const auto& s : splits) {
+      if (!(s.delta_cost <= rule.max_split_cost)) break;
+      accepted += s.children - 1;
+    }
+    return components + accepted;
+  }
   const double budget = rule.cost_growth * std::max(splits.front().delta_cost, 1e-12);
   double growth = 0;
   for (const auto& s : splits) {

@@ -18,19 +18,31 @@
 
 #include <atomic>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace randcuts {
 
-// Automatic stopping on the cut-cost curve: accept splits while the total
-// increase of the area-normalized cut, ΔJ_1 + ... + ΔJ_i, stays within
-// `cost_growth` times the increase of the first split; K = components +
-// new segments of the accepted splits. Calibrated on the PSB development half
-// (README, "Automatic number of segments"): split consistency alone does not
-// decay monotonically and predicts the human counts worse than a constant K.
+// Automatic number of segments: which prefix of the split sequence (each
+// split the most consistent cut of a segment, §7.2) to keep.
+//   SplitCost (default): accept splits while each split's increase of the
+//     area-normalized cut, ΔJ × sqrt(total area), is at most `max_split_cost`;
+//     stop at the first that costs more.
+//   CostGrowth (the earlier rule): accept splits while ΔJ_1 + ... + ΔJ_i stays
+//     within `cost_growth` times ΔJ_1.
+// K = components + the new segments of the accepted splits. Both thresholds
+// are fitted on the PSB development half; reports/auto_k.py scores them by
+// leave-one-category-out cross-validation (README, "Automatic number of
+// segments"): split-cost CV 1 − RI 0.115, count error 1.70; cost-growth 0.127,
+// 2.23; the best constant K 0.145, 2.99.
+enum class AutoStopKind { SplitCost, CostGrowth };
 struct AutoStopRule {
+  AutoStopKind kind = AutoStopKind::SplitCost;
+  double max_split_cost = 4.34;  // e^1.468: log ΔJ <= 1.468 fitted on all 190 models
   double cost_growth = 24.0;
 };
+AutoStopKind parse_auto_stop_kind(const std::string& name);  // "split-cost" | "cost-growth"
+std::string to_string(AutoStopKind kind);
 
 // How far a segmentation has come. The number of partition functions it
 // will compute is known only at the end (segments too small to split, or

@@ -419,3 +419,41 @@ TEST(PartitionSegmentation, AutomaticPrefixesAreTheKGivenSegmentations) {
 
 }  // namespace
 }  // namespace randcuts
+
+namespace randcuts {
+namespace {
+
+SplitRecord split_costing(double delta, int children = 2) {
+  SplitRecord s;
+  s.delta_cost = delta;
+  s.children = children;
+  return s;
+}
+
+// The two automatic-K rules on a known split sequence.
+TEST(AutoStop, SplitCostStopsAtTheFirstExpensiveSplitAndCostGrowthOnTheBudget) {
+  const std::vector<SplitRecord> splits = {split_costing(1.0), split_costing(3.0, 3), split_costing(5.0),
+                                           split_costing(0.5)};
+  AutoStopRule split_cost;  // default: split-cost, 4.34
+  EXPECT_EQ(split_cost.kind, AutoStopKind::SplitCost);
+  // 1 component + 1 + 2 new segments; the 5.0 split stops it (the cheap one after it is not taken).
+  EXPECT_EQ(choose_num_segments(splits, 1, split_cost), 4);
+  split_cost.max_split_cost = 0.9;
+  EXPECT_EQ(choose_num_segments(splits, 2, split_cost), 2);
+  split_cost.max_split_cost = 100;
+  EXPECT_EQ(choose_num_segments(splits, 1, split_cost), 6);
+  AutoStopRule growth{AutoStopKind::CostGrowth};
+  growth.cost_growth = 4.5;  // budget 4.5 x 1.0: 1 + 3 fit, + 5 does not
+  EXPECT_EQ(choose_num_segments(splits, 1, growth), 4);
+  EXPECT_EQ(choose_num_segments({}, 3, growth), 3);
+  EXPECT_EQ(parse_auto_stop_kind("cost-growth"), AutoStopKind::CostGrowth);
+  EXPECT_EQ(to_string(AutoStopKind::SplitCost), "split-cost");
+  EXPECT_THROW(parse_auto_stop_kind("magic"), InvalidArgumentError);
+  const auto r = test::run_cli("segment '" + test::source_path("datasets/meshes/elephant.off") +
+                               "' -k auto --auto-rule magic -o /tmp/never.seg");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown automatic-K rule 'magic'"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace randcuts

@@ -77,6 +77,8 @@ struct SegmentationArgs {
   std::string k = "auto";
   int max_segments = SegmentPipelineOptions{}.max_segments;
   int max_faces = SegmentPipelineOptions{}.max_faces;
+  std::string auto_rule;  // "" = the command's default (split-cost; cost-growth for --edge-function)
+  double auto_max_split_cost = AutoStopRule{}.max_split_cost;
   double auto_growth = AutoStopRule{}.cost_growth;
   double refine_band = SegmentPipelineOptions{}.refine_band;
   SegmentPipelineOptions options(const PartitionOptions& sampling, const DualGraphOptions& graph) const;

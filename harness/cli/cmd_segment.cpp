@@ -31,8 +31,15 @@ void add_segmentation_options(CLI::App& cmd, SegmentationArgs& a) {
   cmd.add_option("--max-faces", a.max_faces,
                  "segment a quadric-decimated copy with this many faces and map labels back (0 = never)")
       ->capture_default_str();
+  cmd.add_option("--auto-rule", a.auto_rule,
+                 "-k auto: split-cost (stop at the first split whose cut-cost increase exceeds --auto-max-split-cost) "
+                 "or cost-growth (the earlier rule, --auto-growth); default split-cost, with --edge-function "
+                 "cost-growth");
+  cmd.add_option("--auto-max-split-cost", a.auto_max_split_cost,
+                 "-k auto, split-cost: the largest increase of the area-normalized cut (x sqrt(area)) a split may cost")
+      ->capture_default_str();
   cmd.add_option("--auto-growth", a.auto_growth,
-                 "-k auto: stop once the cut cost grew by this many times the first split's increase")
+                 "-k auto, cost-growth: stop once the cut cost grew by this many times the first split's increase")
       ->capture_default_str();
   cmd.add_option("--refine-band", a.refine_band,
                  "after a decimated segmentation, place each boundary again on the input mesh by a min cut within "
@@ -48,6 +55,9 @@ SegmentPipelineOptions SegmentationArgs::options(const PartitionOptions& samplin
   o.max_faces = max_faces;
   o.sampling = sampling;
   if (!(auto_growth > 0)) throw InvalidArgumentError("--auto-growth must be positive");
+  if (!(auto_max_split_cost > 0)) throw InvalidArgumentError("--auto-max-split-cost must be positive");
+  o.auto_rule.kind = auto_rule.empty() ? AutoStopKind::SplitCost : parse_auto_stop_kind(auto_rule);
+  o.auto_rule.max_split_cost = auto_max_split_cost;
   o.auto_rule.cost_growth = auto_growth;
   if (!(refine_band >= 0)) throw InvalidArgumentError("--refine-band must be >= 0");
   o.refine_band = refine_band;
@@ -77,6 +87,7 @@ void segment_fixed_function(const SegmentArgs& a, const Registry& registry, cons
   o.num_segments = pipeline.num_segments;
   o.max_segments = pipeline.max_segments;
   o.auto_rule = pipeline.auto_rule;
+  if (a.segmentation.auto_rule.empty()) o.auto_rule.kind = AutoStopKind::CostGrowth;
   const auto ts = Clock::now();
   const EdgeFunctionSegmentationResult r = segment_edge_function(m.graph, f, o);
   const double seconds = seconds_since(ts);
@@ -101,7 +112,7 @@ void segment_fixed_function(const SegmentArgs& a, const Registry& registry, cons
                                                                                : "length x w(theta) x (1 - value)"},
                          {"requested_segments", o.num_segments == 0 ? Json("auto") : Json(o.num_segments)},
                          {"max_segments", o.max_segments},
-                         {"auto_rule", {{"cost_growth", o.auto_rule.cost_growth}}},
+                         {"auto_rule", auto_rule_json(o.auto_rule)},
                          {"segments", r.num_segments},
                          {"cost_by_segments", r.cost_by_segments}};
     j["timings_seconds"] = {{"read", m.read_seconds}, {"dual_graph", m.graph_seconds}, {"segmentation", seconds},

@@ -198,11 +198,14 @@ def most_consistent_cuts(mesh, method="mincut", samples=400, seed=1, top=10, **k
 
 
 def segment(mesh, k="auto", method="mincut", samples=400, seed=1, threads=0, weighting="uniform", max_segments=20,
-            max_faces=4000, auto_growth=24.0, alpha=10.0, return_info=False, progress=None, **options):
+            max_faces=4000, auto_growth=24.0, alpha=10.0, return_info=False, progress=None, auto_rule="split-cost",
+            auto_max_split_cost=4.34, **options):
     """Segmentation (paper section 7.2), as `randcuts segment`: (m,) int32
     labels 0..K-1, one per input face, each label one connected region.
 
-    k: a positive integer or "auto". Meshes with more than max_faces faces are
+    k: a positive integer or "auto" (auto_rule "split-cost": stop at the first
+    split whose cut-cost increase exceeds auto_max_split_cost; "cost-growth":
+    the earlier rule with auto_growth). Meshes with more than max_faces faces are
     segmented on a quadric decimation and the labels mapped back (0 = never).
     Methods with a direct segmentation (spectral, sdf, concavity) use it.
     return_info=True returns (labels, SegmentInfo). progress(done, None)
@@ -211,7 +214,8 @@ def segment(mesh, k="auto", method="mincut", samples=400, seed=1, threads=0, wei
     m = _mesh(mesh)
     labels, record, resolved, pending = _randcuts._segment(
         m, method, _options(options), _k_value(k), int(samples), int(seed), int(threads), weighting,
-        int(max_segments), int(max_faces), float(auto_growth), float(alpha), progress)
+        int(max_segments), int(max_faces), float(auto_growth), str(auto_rule), float(auto_max_split_cost), float(alpha),
+        progress)
     import json
     rec = json.loads(record)
     info = SegmentInfo(rec["segments"], rec["interrupted"], rec["decimated"], rec["working_faces"], method,

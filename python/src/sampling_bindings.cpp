@@ -76,7 +76,8 @@ py::tuple partition_function(MeshHandle& mesh, const std::string& method,
 
 py::tuple segment(MeshHandle& mesh, const std::string& method, const std::map<std::string, std::string>& overrides,
                   int k, int samples, uint64_t seed, int threads, const std::string& weighting, int max_segments,
-                  int max_faces, double auto_growth, double alpha, const py::object& progress) {
+                  int max_faces, double auto_growth, const std::string& auto_rule, double auto_max_split_cost,
+                  double alpha, const py::object& progress) {
   if (k < 0) throw InvalidArgumentError("k must be a positive integer or 'auto'");
   if (max_faces < 0) throw InvalidArgumentError("max_faces must be >= 0");
   if (!(auto_growth > 0)) throw InvalidArgumentError("auto_growth must be positive");
@@ -87,6 +88,9 @@ py::tuple segment(MeshHandle& mesh, const std::string& method, const std::map<st
   o.max_faces = max_faces;
   o.sampling = sampling_options(samples, seed, threads, weighting);
   o.auto_rule.cost_growth = auto_growth;
+  o.auto_rule.kind = parse_auto_stop_kind(auto_rule);
+  if (!(auto_max_split_cost > 0)) throw InvalidArgumentError("auto_max_split_cost must be positive");
+  o.auto_rule.max_split_cost = auto_max_split_cost;
   o.graph.alpha = alpha;
   const auto graph = mesh.graph(alpha);
   const auto triangles = mesh.mesh;
@@ -244,7 +248,8 @@ void bind_sampling(py::module_& m) {
         py::arg("progress"));
   m.def("_segment", &segment, py::arg("mesh"), py::arg("method"), py::arg("options"), py::arg("k"), py::arg("samples"),
         py::arg("seed"), py::arg("threads"), py::arg("weighting"), py::arg("max_segments"), py::arg("max_faces"),
-        py::arg("auto_growth"), py::arg("alpha"), py::arg("progress"));
+        py::arg("auto_growth"), py::arg("auto_rule"), py::arg("auto_max_split_cost"), py::arg("alpha"),
+        py::arg("progress"));
   m.def(
       "_segment_edge_function",
       [](MeshHandle& mesh, const py::object& values, int k, int max_segments, double auto_growth,

@@ -213,6 +213,16 @@ class ReportScripts(unittest.TestCase):
                         "--instance", self.mesh, self.pf, "--csv", os.path.join(self.d, "pose.csv"), "-o", base)
         self.check_figure(base)
 
+    def test_strategies_figure(self):
+        base = os.path.join(self.d, "strategies")
+        self.run_script(os.path.join(REPORTS, "fig_strategies.py"), "--noise", os.path.join(self.d, "noise.csv"),
+                        "--pose", os.path.join(self.d, "pose.csv"), "-o", base)
+        self.check_figure(base)
+        r = subprocess.run([PY, os.path.join(REPORTS, "fig_strategies.py"), "--pose", os.path.join(self.d, "timing.csv"),
+                            "-o", base + "-bad"], capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("no pose-pair rows", r.stderr)
+
     def test_application_figures(self):
         base = os.path.join(self.d, "registration")
         self.run_script(os.path.join(REPORTS, "fig_registration.py"), self.mesh, self.pf, "--row", "pf", self.mesh, self.mesh,
