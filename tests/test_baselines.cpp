@@ -126,8 +126,9 @@ TEST(Spectral, EmbeddingIsOnTheSphereAndSeparatesTheDumbbell) {
 TEST(Spectral, KWaySegmentationFindsCreatureParts) {
   const PartLabelledMesh c = make_voxel_creature(3);
   const DualGraph g = build_dual_graph(c.mesh);
-  const MethodInfo& m = builtin_registry().get("spectral");
-  std::vector<int> labels = m.segment(MeshContext{c.mesh, g}, 7, builtin_registry().resolve("spectral", {}));
+  const Registry registry = builtin_registry();  // a value: a reference into a temporary would dangle
+  const MethodInfo& m = registry.get("spectral");
+  std::vector<int> labels = m.segment(MeshContext{c.mesh, g}, 7, registry.resolve("spectral", {}));
   make_labels_connected(g, labels);
   EXPECT_GE(distinct(labels), 5);
   EXPECT_GE(parts_recovered(c, g, labels, 0.7), 3);

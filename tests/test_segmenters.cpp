@@ -358,7 +358,7 @@ TEST(PartitionSegmentation, AutomaticKFollowsTheCostCurve) {
     splits[i].delta_cost = delta[i];
     splits[i].children = 2;
   }
-  AutoStopRule rule;
+  AutoStopRule rule{AutoStopKind::CostGrowth};
   rule.cost_growth = 6;  // 1 + 2 + 3 = 6 fits, + 10 does not
   EXPECT_EQ(choose_num_segments(splits, 1, rule), 4);
   rule.cost_growth = 2;
