@@ -77,6 +77,10 @@ struct GraphHandle {
   explicit GraphHandle(std::shared_ptr<const DualGraph> g);
 };
 
+// Values given in edge order (ascending (v0, v1), as partition functions are
+// returned) -> one value per arc; InvalidArgumentError on a wrong count.
+std::vector<double> arc_values_from_edge_order(const GraphHandle& g, const py::handle& values, const std::string& what);
+
 // A mesh (immutable once built) with its dual graph, built on first use.
 struct MeshHandle {
   std::shared_ptr<const TriangleMesh> mesh;

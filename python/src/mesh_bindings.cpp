@@ -138,18 +138,6 @@ py::dict summary_dict(const MeshSummary& s) {
   return d;
 }
 
-// Values given in edge order (ascending (v0, v1), as partition functions are
-// returned) -> one value per arc.
-std::vector<double> arc_values_from_edge_order(const GraphHandle& g, const py::handle& values, const std::string& what) {
-  const std::vector<double> in = double_vector(values, what);
-  if (static_cast<int>(in.size()) != g.graph->num_arcs()) {
-    throw InvalidArgumentError(what + " has " + std::to_string(in.size()) + " values for " +
-                               std::to_string(g.graph->num_arcs()) + " interior edges");
-  }
-  std::vector<double> out(in.size());
-  for (size_t r = 0; r < in.size(); ++r) out[g.edge_order[r]] = in[r];
-  return out;
-}
 
 std::vector<std::array<unsigned char, 3>> colors_from(const py::handle& obj, size_t expected, const std::string& what) {
   const py::array any = py::array::ensure(obj);
@@ -166,6 +154,17 @@ std::vector<std::array<unsigned char, 3>> colors_from(const py::handle& obj, siz
 }
 
 }  // namespace
+
+std::vector<double> arc_values_from_edge_order(const GraphHandle& g, const py::handle& values, const std::string& what) {
+  const std::vector<double> in = double_vector(values, what);
+  if (static_cast<int>(in.size()) != g.graph->num_arcs()) {
+    throw InvalidArgumentError(what + " has " + std::to_string(in.size()) + " values for " +
+                               std::to_string(g.graph->num_arcs()) + " interior edges");
+  }
+  std::vector<double> out(in.size());
+  for (size_t r = 0; r < in.size(); ++r) out[g.edge_order[r]] = in[r];
+  return out;
+}
 
 std::vector<int> int_vector(const py::handle& obj, const std::string& what) {
   const py::array any = py::array::ensure(obj);

@@ -30,17 +30,6 @@ std::vector<double> in_edge_order(const GraphHandle& g, const std::vector<double
   return out;
 }
 
-std::vector<double> from_edge_order(const GraphHandle& g, const py::handle& values, const std::string& what) {
-  const std::vector<double> in = double_vector(values, what);
-  if (static_cast<int>(in.size()) != g.graph->num_arcs()) {
-    throw InvalidArgumentError(what + " has " + std::to_string(in.size()) + " values for " +
-                               std::to_string(g.graph->num_arcs()) + " interior edges");
-  }
-  std::vector<double> out(in.size());
-  for (size_t r = 0; r < in.size(); ++r) out[g.edge_order[r]] = in[r];
-  return out;
-}
-
 PartitionOptions sampling_options(int samples, uint64_t seed, int threads, const std::string& weighting) {
   if (samples < 1) throw InvalidArgumentError("samples must be at least 1");
   if (threads < 0) throw InvalidArgumentError("threads must be >= 0");
@@ -201,7 +190,7 @@ void bind_sampling(py::module_& m) {
           [](const PartitionHandle& h, const py::object& reference) {
             const DualGraph& g = *h.graph->graph;
             const std::vector<double> ref =
-                reference.is_none() ? h.result.value : from_edge_order(*h.graph, reference, "reference");
+                reference.is_none() ? h.result.value : arc_values_from_edge_order(*h.graph, reference, "reference");
             std::vector<ConvergencePoint> curve;
             {
               py::gil_scoped_release release;
@@ -256,7 +245,7 @@ void bind_sampling(py::module_& m) {
          const std::string& cut_cost, double alpha) {
         if (k < 0) throw InvalidArgumentError("k must be a positive integer or 'auto'");
         const auto g = mesh.graph(alpha);
-        const std::vector<double> f = from_edge_order(*g, values, "values");
+        const std::vector<double> f = arc_values_from_edge_order(*g, values, "values");
         EdgeFunctionSegmentationOptions o;
         o.num_segments = k;
         o.max_segments = max_segments;
