@@ -65,8 +65,8 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
       o.settings = read_settings_file(a->settings, registry);  // every problem before any work starts
       select_settings(o.settings, o.methods, a->settings);
     }
-    for (const auto& m : o.methods) {
-      if (o.settings.empty() && !o.method_options.empty()) registry.resolve_checked(m, o.method_options);
+    if (o.settings.empty() && !o.method_options.empty()) {
+      for (const auto& m : o.methods) registry.resolve_checked(m, o.method_options);  // before any work
     }
     const ShardArg shard = parse_shard(a->shard);
     o.shard_index = shard.index;
