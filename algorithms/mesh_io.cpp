@@ -429,6 +429,23 @@ double read_binary_value(BinaryCursor& in, PlyType type, const char* what) {
 
 bool is_integer_type(PlyType t) { return t != PlyType::Float32 && t != PlyType::Float64; }
 
+size_t ply_type_bytes(PlyType t) {
+  switch (t) {
+    case PlyType::Int8: case PlyType::UInt8: return 1;
+    case PlyType::Int16: case PlyType::UInt16: return 2;
+    case PlyType::Int32: case PlyType::UInt32: case PlyType::Float32: return 4;
+    case PlyType::Float64: return 8;
+  }
+  return 1;
+}
+
+// Fewest bytes one binary instance of the element occupies (lists may be empty).
+size_t ply_min_element_bytes(const PlyElement& e) {
+  size_t bytes = 0;
+  for (const auto& p : e.properties) bytes += ply_type_bytes(p.is_list ? p.count_type : p.type);
+  return bytes;
+}
+
 TriangleMesh read_ply(const std::string& buffer, const std::string& name) {
   TextCursor in(buffer, name, 0);
   if (in.token_in_line() != "ply") throw FormatError(name + ":1: expected the 'ply' magic line");
@@ -575,6 +592,16 @@ TriangleMesh read_ply(const std::string& buffer, const std::string& name) {
     const size_t offset = static_cast<size_t>(in.position() - buffer.data());
     BinaryCursor bin(buffer, offset, name, encoding == Encoding::Big);
     for (const auto& e : elements) {
+      // A count the remaining bytes cannot hold fails before the loop, and an
+      // element without properties occupies no bytes, so neither can make the
+      // reader spin through a declared count of up to 2^31 (a fuzzing finding).
+      const size_t min_bytes = ply_min_element_bytes(e);
+      if (min_bytes == 0) continue;
+      if (static_cast<unsigned long long>(e.count) > bin.remaining() / min_bytes) {
+        throw FormatError(name + ": the header declares " + with_commas(e.count) + " " + e.name + " elements of at least " +
+                          std::to_string(min_bytes) + " bytes but only " +
+                          with_commas(static_cast<long long>(bin.remaining())) + " bytes follow (truncated file?)");
+      }
       for (long long i = 0; i < e.count; ++i) {
         values.assign(e.properties.size(), 0.0);
         list.clear();

@@ -56,7 +56,11 @@ std::atomic<bool>& interrupt_flag() {
 }
 
 namespace {
+std::atomic<int> first_signal{0};
+
 extern "C" void on_interrupt(int signal) {
+  int none = 0;
+  first_signal.compare_exchange_strong(none, signal);
   // A second signal ends the process at once.
   if (interrupt_flag().exchange(true)) {
     std::signal(signal, SIG_DFL);
@@ -65,9 +69,17 @@ extern "C" void on_interrupt(int signal) {
 }
 }  // namespace
 
+int interrupt_exit_code() {
+  const int signal = first_signal.load();
+  return 128 + (signal > 0 ? signal : SIGINT);
+}
+
 void install_interrupt_handler() {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
+  // Past a file-size limit a write fails with EFBIG (an error naming the file)
+  // instead of the signal ending the process.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 }  // namespace randcuts

@@ -24,5 +24,8 @@ int64_t parallel_for_prefix(int64_t count, int threads, const std::function<void
 // install_interrupt_handler() ran (the CLI does this).
 std::atomic<bool>& interrupt_flag();
 void install_interrupt_handler();
+// 128 + the number of the first signal that set the flag (130 for SIGINT,
+// 143 for SIGTERM), the shell's convention; 130 when no signal arrived.
+int interrupt_exit_code();
 
 }  // namespace randcuts

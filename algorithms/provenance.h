@@ -44,5 +44,10 @@ bool json_text_has(std::string_view text, const std::string& field, const std::s
 
 // Creates the parent directory of `path` if needed.
 void ensure_parent_directory(const std::string& path);
+// Creates `dir` if needed and checks a file can be created in it (IoError
+// naming the folder otherwise): long commands call it before any work.
+void ensure_writable_directory(const std::string& dir);
+// The same for the folder `path` is written into; no-op for "" and devices.
+void ensure_writable_parent(const std::string& path);
 
 }  // namespace randcuts

@@ -105,7 +105,7 @@ add_test(NAME slurm.submit
 set_tests_properties(slurm.submit PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # libFuzzer targets (tests/fuzz): a clang build of the readers with ASan +
-# UBSan, each target fuzzed for RANDCUTS_FUZZ_SECONDS (CI: 45) after
+# UBSan, each target fuzzed for RANDCUTS_FUZZ_SECONDS (CI: 20) after
 # replaying its regression corpus. SKIPPED when clang-14/libFuzzer is missing.
 set(RANDCUTS_FUZZ_SECONDS 20 CACHE STRING "seconds per fuzz target in the fuzz.all test")
 add_test(NAME fuzz.all
@@ -120,6 +120,17 @@ add_test(NAME reports.meshio
           ${RANDCUTS_SYSTEM_PYTHON} -m unittest tests/python/test_meshio.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # Every output file is written through a temporary file and a rename.
+# Faults (tests/faults): kill -9, SIGINT and SIGTERM at moments from each long
+# command's own progress, then a rerun that must equal an uninterrupted run;
+# full disks, file-size limits, unwritable folders, stale result folders.
+add_test(NAME faults.signals
+  COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults/fault_matrix.py --cli $<TARGET_FILE:randcuts>
+          --work ${PROJECT_BINARY_DIR}/fault-matrix --out ${PROJECT_BINARY_DIR}/fault-matrix/matrix.json)
+set_tests_properties(faults.signals PROPERTIES TIMEOUT 2400 SKIP_RETURN_CODE 77)
+add_test(NAME faults.storage
+  COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults/storage_faults.py --cli $<TARGET_FILE:randcuts>
+          --work ${PROJECT_BINARY_DIR}/storage-faults)
+set_tests_properties(faults.storage PROPERTIES TIMEOUT 600)
 add_test(NAME outputs.atomic_writers
   COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_atomic_writers.py ${PROJECT_SOURCE_DIR})
 # scripts/demo.sh end to end on an STL mesh (the elephant converted by `randcuts transform`).

@@ -55,6 +55,21 @@ TEST(Experiments, ConvergenceWritesLongFormatAndResumes) {
   ASSERT_EQ(r.exit_code, 0);
   EXPECT_NE(r.err.find("0 to compute"), std::string::npos) << r.err;
   EXPECT_EQ(read_file(dir + "/out/convergence.csv"), csv);
+  // A unit made by another revision is computed again, never mixed in.
+  std::string unit_file;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/out/units/convergence")) unit_file = e.path().string();
+  ASSERT_FALSE(unit_file.empty());
+  Json unit = Json::parse(read_file(unit_file));
+  ASSERT_EQ(unit["revision"], git_revision());
+  unit["revision"] = "0000000older";
+  unit["rows"][0]["value"] = -12345.0;
+  write_file_atomic(unit_file, unit.dump());
+  r = test::run_cli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("1 to compute"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 unit files made by another revision (or damaged) are computed again"), std::string::npos) << r.err;
+  EXPECT_EQ(Json::parse(read_file(unit_file))["revision"], git_revision());
+  EXPECT_EQ(without_timings(read_file(dir + "/out/convergence.csv")), without_timings(csv));
 }
 
 TEST(Experiments, ShardsMergeToTheUnshardedResult) {

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -59,7 +60,13 @@ TEST(FuzzRegressions, EveryFindingHasItsExpectedOutcome) {
     const auto t1 = line.find('\t'), t2 = line.find('\t', t1 + 1);
     ASSERT_NE(t2, std::string::npos) << line;
     const std::string target = line.substr(0, t1), file = line.substr(t1 + 1, t2 - t1 - 1), expected = line.substr(t2 + 1);
+    const auto start = std::chrono::steady_clock::now();
     const std::string actual = outcome(target, dir + "/" + target + "/" + file);
+    // Some findings were hangs (a reader spinning through a declared count);
+    // their files are built so the old code needs over a minute, so a loose
+    // bound tells a relapse from a slow machine.
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 10.0) << target << "/" << file << " took " << seconds << " s: a hang came back";
     if (!expected.empty() && expected.back() == '*') {  // a prefix: the rest echoes the input
       EXPECT_EQ(actual.substr(0, expected.size() - 1), expected.substr(0, expected.size() - 1)) << target << "/" << file;
     } else {

@@ -40,7 +40,7 @@ int report_errors(F&& body) {
     return body();
   } catch (const InterruptedError& e) {
     std::cerr << "randcuts: interrupted: " << e.what() << "\n";
-    return 130;
+    return interrupt_exit_code();
   } catch (const Error& e) {
     std::cerr << "randcuts: error: " << e.what() << "\n";
     return 2;

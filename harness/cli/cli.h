@@ -17,7 +17,7 @@ class Registry;
 // Runs the tool on `registry` (plugins named by --plugin are loaded into it
 // before the command runs); returns the process exit code. Errors from the
 // library are printed as one line "randcuts: error: <message>" with exit
-// code 2; interruption (SIGINT/SIGTERM) exits with 130 after saving finished
+// code 2; interruption exits with 130 (SIGINT) or 143 (SIGTERM) after saving finished
 // work.
 int run_cli(int argc, char** argv, Registry& registry);
 

@@ -173,7 +173,7 @@ void print_outputs(const std::vector<std::pair<std::string, std::string>>& outpu
 int finish_status(bool interrupted) {
   if (interrupted) {
     std::cerr << "randcuts: interrupted; finished work was saved\n";
-    return 130;
+    return interrupt_exit_code();
   }
   return 0;
 }

@@ -102,7 +102,7 @@ SegmentationProgressCallback segmentation_progress(ProgressMeter& meter, const s
 // Prints "<what>: <path>" lines for the files a command wrote.
 void print_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 
-// Exit code for a finished command: 130 if it was interrupted, else 0.
+// Exit code for a finished command: 130 (SIGINT) or 143 (SIGTERM) if it was interrupted, else 0.
 int finish_status(bool interrupted);
 
 }  // namespace randcuts

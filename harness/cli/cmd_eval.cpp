@@ -79,6 +79,7 @@ void add_eval_command(CLI::App& app, Registry& registry) {
       load_psb(o.psb);  // the folder exists and is a benchmark
       return;
     }
+    ensure_writable_directory(o.out);
     const BenchmarkRunResult r = run_benchmark(registry, o, &interrupt_flag());
     print_outputs(r.outputs);
     command_exit_code() = finish_status(r.interrupted);

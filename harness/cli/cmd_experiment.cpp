@@ -53,6 +53,7 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
     o.registry = &registry;
     o.command_line = command_line();
     o.out = a->out;
+    if (!check_arguments_only()) ensure_writable_directory(o.out);
     o.seed = a->seed;
     o.full = a->full;
     o.threads = a->threads;

@@ -121,6 +121,7 @@ void rank_fixed_function(const PartitionArgs& a, const PartitionOutputs& paths, 
 void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
   const auto t0 = Clock::now();
   const PartitionOutputs paths = resolve_outputs(a, with_cuts);
+  for (const std::string& out : {paths.csv, paths.cuts, paths.meta, a.ply, a.convergence}) ensure_writable_parent(out);
   if (!a.edge_function.empty()) {
     if (a.method_given) throw InvalidArgumentError("give either -m/--method or --edge-function");
     rank_fixed_function(a, paths, registry, t0);

@@ -47,7 +47,7 @@ void add_run_command(CLI::App& app, Registry& registry) {
     SegmentPipelineOptions seg_options = a->segmentation.options(sampling, a->graph.options());
     const LoadedMesh m = load_mesh(a->mesh, a->graph.options());
     const std::string dir = a->out;
-    std::filesystem::create_directories(dir);
+    ensure_writable_directory(dir);
     std::vector<std::pair<std::string, std::string>> outputs;
 
     // 1. Partition function and most consistent cuts on the full mesh.

@@ -154,6 +154,7 @@ void add_segment_command(CLI::App& app, Registry& registry) {
       segment_fixed_function(*a, registry, meta_path, t0);
       return;
     }
+    for (const std::string& out : {a->seg, meta_path, a->ply}) ensure_writable_parent(out);
     const OptionValues values = a->method.resolve(registry);
     const PartitionOptions sampling = a->sampling.options();
     SegmentPipelineOptions options = a->segmentation.options(sampling, a->graph.options());

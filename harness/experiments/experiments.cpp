@@ -74,22 +74,21 @@ Json rows_json(const std::string& key, const std::vector<ExperimentRow>& rows, d
                     {"metric", r.metric},
                     {"value", std::isfinite(r.value) ? Json(r.value) : Json(nullptr)}});
   }
-  return {{"key", key}, {"seconds", seconds}, {"rows", list}};
+  return {{"key", key}, {"revision", git_revision()}, {"seconds", seconds}, {"rows", list}};
 }
 
-bool unit_done(const fs::path& p, const std::string& key) { return json_file_has(p.string(), "key", key); }
+// A unit counts when its file has this unit's key and was made by this
+// revision: a result folder of an older build is recomputed, never mixed in.
+bool unit_done(const fs::path& p, const std::string& key) {
+  return json_file_has(p.string(), "key", key) && json_file_has(p.string(), "revision", git_revision());
+}
 
 ExperimentRow row_from_json(const Json& r) {
   ExperimentRow row;
   row.mesh = r.at("mesh");
-  if (r.contains("condition")) {
-    row.setting = r.at("setting");
-    row.condition = r.at("condition");
-    row.method = r.at("method");
-  } else {  // a unit file of an earlier revision: its "method" was the label, its "setting" the condition
-    row.setting = r.at("method");
-    row.condition = r.at("setting");
-  }
+  row.setting = r.at("setting");
+  row.condition = r.at("condition");
+  row.method = r.at("method");
   row.x = r.at("x").is_null() ? std::numeric_limits<double>::quiet_NaN() : r.at("x").get<double>();
   row.seed = r.at("seed");
   row.metric = r.at("metric");
@@ -163,10 +162,19 @@ bool run_experiment(const Experiment& e, const ExperimentOptions& o, const std::
   for (size_t i = 0; i < plan.units.size(); ++i) {
     if (static_cast<int>(i % o.shard_count) == o.shard_index) mine.push_back(&plan.units[i]);
   }
-  int todo = 0;
-  for (const auto* u : mine) todo += !unit_done(unit_path(o, e.name, u->key), u->key);
+  int todo = 0, stale = 0;
+  for (const auto* u : mine) {
+    const fs::path p = unit_path(o, e.name, u->key);
+    const bool done = unit_done(p, u->key);
+    todo += !done;
+    std::error_code ec;
+    stale += !done && fs::exists(p, ec);
+  }
   std::cerr << e.name << ": " << plan.units.size() << " units, " << mine.size() << " in this shard, " << todo
             << " to compute -> " << o.out << "\n";
+  if (stale > 0) {
+    std::cerr << e.name << ": " << stale << " unit files made by another revision (or damaged) are computed again\n";
+  }
   ProgressLog progress(todo, !o.quiet);
   for (const auto* u : mine) {
     if (stop && stop->load()) break;

@@ -60,7 +60,7 @@ def run(build, target, seconds, out):
                UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1")
     reg = regressions(target)
     if reg:  # every past finding must stay fixed
-        r = subprocess.run([exe, "-runs=1"] + reg, capture_output=True, text=True, env=env)
+        r = subprocess.run([exe, "-runs=1", "-timeout=10"] + reg, capture_output=True, text=True, env=env)
         if r.returncode != 0:
             return target, {"error": "a regression input fails again", "log": r.stderr[-3000:]}
     t = time.time()
