@@ -141,11 +141,31 @@ def volatile_paths(a, b, path=()):
 TIME_KEYS = {"started_utc", "timings_seconds", "seconds", "unit_seconds"}
 
 
+def is_time(name):
+    return isinstance(name, str) and (name in TIME_KEYS or "seconds" in name)
+
+
 def masked(v, volatile, path=()):
     if path in volatile:
         return "<volatile>"
     if isinstance(v, dict):
-        return {k: "<time>" if k in TIME_KEYS else masked(x, volatile, path + (k,)) for k, x in v.items()}
+        timed_row = is_time(v.get("metric"))  # an experiment row measuring time
+        return {k: "<time>" if k in TIME_KEYS or (timed_row and k == "value") else masked(x, volatile, path + (k,))
+                for k, x in v.items()}
+    if isinstance(v, list) and v and isinstance(v[0], list) and all(isinstance(c, str) for c in v[0]):
+        # A CSV: columns named for seconds, and the value of rows whose metric is a time.
+        header = v[0]
+        metric = header.index("metric") if "metric" in header else -1
+        value = header.index("value") if "value" in header else -1
+        out = [header]
+        for i, row in enumerate(v[1:], 1):
+            cells = []
+            for j, cell in enumerate(row):
+                timed = j < len(header) and (is_time(header[j]) or (j == value and 0 <= metric < len(row)
+                                                                    and is_time(row[metric])))
+                cells.append("<time>" if timed else masked(cell, volatile, path + (i, j)))
+            out.append(cells)
+        return out
     if isinstance(v, list):
         return [masked(x, volatile, path + (i,)) for i, x in enumerate(v)]
     return v
@@ -167,8 +187,10 @@ class Reference:
     def same(self, rel, data):
         if rel not in self.files:
             return False
-        if rel not in self.volatile and not rel.endswith(".json"):
+        if rel not in self.volatile and not rel.endswith((".json", ".csv")):
             return data == self.files[rel]
+        if data == self.files[rel]:
+            return True
         try:
             mine = parse(rel, data)
         except Exception:
