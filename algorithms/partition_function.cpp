@@ -19,26 +19,29 @@ namespace {
 // (one parallel_for_prefix each), so only the current batch needs flags.
 class InOrderProgress {
  public:
-  InOrderProgress(const SamplingProgressCallback& callback, int total,
+  InOrderProgress(const SamplingProgressCallback& callback, const SampleCallback& on_sample,
+                  const std::vector<CutSample>& samples, int total, int64_t resumed,
                   std::chrono::steady_clock::time_point start)
-      : callback_(callback), total_(total), start_(start) {}
+      : callback_(callback), on_sample_(on_sample), samples_(samples), total_(total), prefix_(resumed),
+        start_(start) {}
 
   void begin_batch(int64_t first, int64_t count) {
-    if (!callback_) return;
+    if (!callback_ && !on_sample_) return;
     first_ = first;
     finished_.assign(static_cast<size_t>(count), 0);
   }
 
   void finished(int64_t index) {
-    if (!callback_) return;
+    if (!callback_ && !on_sample_) return;
     std::lock_guard<std::mutex> lock(mutex_);
     finished_[static_cast<size_t>(index - first_)] = 1;
     const int64_t before = prefix_;
     while (prefix_ < first_ + static_cast<int64_t>(finished_.size()) &&
            finished_[static_cast<size_t>(prefix_ - first_)]) {
+      if (on_sample_) on_sample_(static_cast<int>(prefix_), samples_[static_cast<size_t>(prefix_)]);
       ++prefix_;
     }
-    if (prefix_ == before) return;
+    if (prefix_ == before || !callback_) return;
     SamplingProgress p;
     p.done = static_cast<int>(prefix_);
     p.total = total_;
@@ -48,6 +51,8 @@ class InOrderProgress {
 
  private:
   const SamplingProgressCallback& callback_;
+  const SampleCallback& on_sample_;
+  const std::vector<CutSample>& samples_;  // resized only between batches
   int total_;
   int64_t first_ = 0;
   int64_t prefix_ = 0;
@@ -122,18 +127,31 @@ PartitionResult compute_partition_function(const DualGraph& graph, const Segment
   result.samples_requested = options.samples;
   result.threads = std::min(resolve_threads(options.threads), options.samples);
   std::vector<std::unique_ptr<Segmenter>> workers(result.threads);
-  for (auto& w : workers) {
-    w = factory();
-    w->prepare(graph);
+  if (options.resume.size() < static_cast<size_t>(options.samples)) {  // else nothing is left to draw
+    for (auto& w : workers) {
+      w = factory();
+      w->prepare(graph);
+    }
   }
   // Sampling runs in batches so memory grows with the samples actually drawn
   // and an interruption is noticed quickly; indices, hence results, are the
   // same as in one big batch.
   std::vector<CutSample> samples;
+  const int64_t resumed = std::min<int64_t>(static_cast<int64_t>(options.resume.size()), options.samples);
+  for (int64_t i = 0; i < resumed; ++i) {
+    const CutSample& s = options.resume[static_cast<size_t>(i)];
+    for (size_t k = 0; k < s.cut_arcs.size(); ++k) {
+      if (s.cut_arcs[k] < 0 || s.cut_arcs[k] >= graph.num_arcs() || (k > 0 && s.cut_arcs[k] <= s.cut_arcs[k - 1])) {
+        throw InvalidArgumentError("resumed sample " + std::to_string(i) + " does not belong to this graph");
+      }
+    }
+  }
+  samples.assign(options.resume.begin(), options.resume.begin() + resumed);
+  result.samples_resumed = static_cast<int>(resumed);
   const auto start = std::chrono::steady_clock::now();
-  InOrderProgress progress(options.progress, options.samples, start);
+  InOrderProgress progress(options.progress, options.on_sample, samples, options.samples, resumed, start);
   const int64_t batch = std::max<int64_t>(256, 64LL * result.threads);
-  int64_t done = 0;
+  int64_t done = resumed;
   while (done < options.samples) {
     const int64_t count = std::min<int64_t>(batch, options.samples - done);
     samples.resize(static_cast<size_t>(done + count));

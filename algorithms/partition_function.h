@@ -33,6 +33,18 @@ struct SamplingProgress {
 // rethrown by the sampling call.
 using SamplingProgressCallback = std::function<void(const SamplingProgress&)>;
 
+// One sampled segmentation, reduced to what the partition function needs.
+struct CutSample {
+  std::vector<int> cut_arcs;  // ascending arc ids
+  double score = 0.0;
+  int num_segments = 0;
+  bool operator==(const CutSample&) const = default;
+};
+
+// Called with every newly drawn sample, in index order and one call at a
+// time, before the progress call that covers it (checkpoint journals).
+using SampleCallback = std::function<void(int index, const CutSample& sample)>;
+
 struct PartitionOptions {
   int samples = 400;            // paper: 400 min-cut iterations
   uint64_t seed = 1;
@@ -40,13 +52,12 @@ struct PartitionOptions {
   SampleWeighting weighting = SampleWeighting::Uniform;
   bool track_convergence = false;
   SamplingProgressCallback progress;  // optional; see SamplingProgress
-};
-
-// One sampled segmentation, reduced to what the partition function needs.
-struct CutSample {
-  std::vector<int> cut_arcs;  // ascending arc ids
-  double score = 0.0;
-  int num_segments = 0;
+  // Checkpointing (optional). `resume` holds samples 0, 1, ... of an earlier
+  // run with the same graph, method and seed, taken instead of drawing them
+  // again: sample i depends only on (seed, i), so resuming a prefix gives the
+  // bit-identical result. At most `samples` of them are used.
+  std::vector<CutSample> resume;
+  SampleCallback on_sample;     // not called for the resumed ones
 };
 
 struct ConvergencePoint {
@@ -62,6 +73,7 @@ struct PartitionResult {
   std::vector<ConvergencePoint> convergence;  // filled if track_convergence
   int samples_requested = 0;
   int samples_completed = 0;          // < requested only if interrupted
+  int samples_resumed = 0;            // of them taken from options.resume
   bool interrupted = false;
   int threads = 1;
   double seconds = 0.0;               // wall time of the sampling

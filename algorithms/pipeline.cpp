@@ -65,6 +65,7 @@ SegmentPipelineResult segment_mesh(const TriangleMesh& mesh, const DualGraph& gr
     h.sampling = options.sampling;
     h.auto_rule = options.auto_rule;
     h.progress = options.progress;
+    h.proposal_cache = options.proposal_cache;
     r.hierarchy = segment_by_partition_function(
         work_graph, registry.segmenter_factory(method), h, stop);
     r.interrupted = r.hierarchy.interrupted;
@@ -156,6 +157,7 @@ Json segment_pipeline_json(const SegmentPipelineOptions& o, const SegmentPipelin
                                    {"boundaries", r.refined_boundaries},
                                    {"faces_changed", r.refined_faces}}},
           {"partition_functions", r.hierarchy.partition_functions},
+          {"proposals_reused", r.hierarchy.proposals_reused},
           {"interrupted", r.interrupted},
           {"splits", splits},
           {"all_splits", automatic ? split_records_json(r.hierarchy.all_splits, true) : Json::array()},

@@ -34,6 +34,7 @@ struct SegmentPipelineOptions {
   AutoStopRule auto_rule;
   DualGraphOptions graph;      // dual graph of the working mesh
   SegmentationProgressCallback progress;  // optional, for segmenter-driven methods
+  ProposalCache* proposal_cache = nullptr;  // optional, for segmenter-driven methods: reuse finished proposals
   // Boundaries placed again on the input mesh after a decimated segmentation
   // (algorithms/boundary_refinement.h): band radius in mean edge lengths of
   // the decimated mesh; 0 = off (closest-face transfer only). Default 1.

@@ -62,6 +62,7 @@ ProgressMeter::ProgressMeter(bool enabled)
 ProgressMeter::~ProgressMeter() { finish(); }
 
 void ProgressMeter::write(const std::string& text) {
+  if (before_write_) before_write_();
   if (terminal_) {
     // Pad over the previous, possibly longer, text.
     const size_t pad = shown_width_ > text.size() ? shown_width_ - text.size() : 0;

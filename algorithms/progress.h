@@ -2,6 +2,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 namespace randcuts {
@@ -51,6 +52,9 @@ class ProgressMeter {
   void finish();
 
   bool terminal() const { return terminal_; }
+  // Called right before a line is written (a checkpoint journal flushes
+  // there, so every progress line shown is covered by the journal).
+  void set_before_write(std::function<void()> hook) { before_write_ = std::move(hook); }
 
  private:
   void write(const std::string& text);
@@ -64,6 +68,7 @@ class ProgressMeter {
   bool held_back_ = false;      // the latest text was not shown
   std::string latest_;
   size_t shown_width_ = 0;
+  std::function<void()> before_write_;
 };
 
 // "1,234/4,000 samples  412 samples/s  elapsed 0:03  left ~0:07" for `done`

@@ -19,7 +19,9 @@
 #include <fstream>
 #include <thread>
 
+#include <fcntl.h>
 #include <gnu/libc-version.h>
+#include <sys/file.h>
 #include <signal.h>
 #include <sys/types.h>
 #include <unistd.h>
@@ -247,6 +249,50 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) fail("cannot write (" + ec.message() + ")");
+}
+
+namespace {
+// Writes all of `content` to `fd`; an error message ("" on success).
+std::string write_all(int fd, std::string_view content) {
+  size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return std::strerror(errno);
+    }
+    done += static_cast<size_t>(n);
+  }
+  return "";
+}
+}  // namespace
+
+AppendOnlyFile::AppendOnlyFile(const std::string& path, uint64_t keep_bytes) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int e = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (e == EWOULDBLOCK) throw IoError(path + ": another process is writing this journal (the same command running twice?)");
+    throw IoError(path + ": cannot lock (" + std::strerror(e) + ")");
+  }
+  if (::ftruncate(fd_, static_cast<off_t>(keep_bytes)) != 0 ||
+      ::lseek(fd_, 0, SEEK_END) < 0) {
+    const int e = errno;
+    ::close(fd_);
+    fd_ = -1;
+    throw IoError(path + ": cannot write (" + std::strerror(e) + ")");
+  }
+}
+
+AppendOnlyFile::~AppendOnlyFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void AppendOnlyFile::append(std::string_view data) {
+  const std::string error = write_all(fd_, data);
+  if (!error.empty()) throw IoError(path_ + ": cannot write (" + error + ")");
 }
 
 void write_json_file(const std::string& path, const Json& json) { write_file_atomic(path, json.dump(2) + "\n"); }

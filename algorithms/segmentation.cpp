@@ -1,6 +1,7 @@
 #include "algorithms/segmentation.h"
 
 #include "algorithms/errors.h"
+#include "algorithms/provenance.h"
 #include "algorithms/random.h"
 #include "algorithms/segmenter.h"
 
@@ -165,6 +166,16 @@ AutoStopKind parse_auto_stop_kind(const std::string& name) {
 
 std::string to_string(AutoStopKind kind) { return kind == AutoStopKind::SplitCost ? "split-cost" : "cost-growth"; }
 
+std::string proposal_key(const std::vector<int>& nodes, const PartitionOptions& sampling, bool automatic) {
+  std::string bytes = "proposal|" + std::to_string(sampling.seed) + "|" + std::to_string(sampling.samples) + "|" +
+                      to_string(sampling.weighting) + "|" + (automatic ? "auto" : "fixed") + "|";
+  bytes.reserve(bytes.size() + 4 * nodes.size());
+  for (int u : nodes) {
+    for (int b = 0; b < 4; ++b) bytes.push_back(static_cast<char>((static_cast<uint32_t>(u) >> (8 * b)) & 0xff));
+  }
+  return sha256_hex(bytes);
+}
+
 int choose_num_segments(const std::vector<SplitRecord>& splits, int components, const AutoStopRule& rule) {
   int accepted = 0;
   if (splits.empty()) return components;
@@ -229,34 +240,55 @@ HierarchicalSegmentationResult segment_by_partition_function(const DualGraph& gr
   auto propose = [&](int label) {
     const std::vector<int>& nodes = members[label];
     if (static_cast<int>(nodes.size()) < std::max(options.min_segment_nodes, 2)) return;
-    const InducedSubgraph sub = induced_subgraph(graph, nodes);
     PartitionOptions sampling = options.sampling;
     sampling.seed = derive_seed(options.sampling.seed, static_cast<uint64_t>(next_id));
+    sampling.resume.clear();  // checkpoints of one partition function do not apply to the proposals'
+    sampling.on_sample = nullptr;
     const int id = next_id++;
-    if (options.progress) sampling.progress = [&](const SamplingProgress& s) { report(s.done); };
-    const PartitionResult pf = compute_partition_function(sub.graph, factory, sampling, stop);
+    const std::string cache_key = options.proposal_cache ? proposal_key(nodes, sampling, result.automatic) : std::string();
+    std::optional<ProposedSplit> split;
+    if (options.proposal_cache) split = options.proposal_cache->find(cache_key);
+    if (split) {
+      ++result.proposals_reused;
+    } else {
+      const InducedSubgraph sub = induced_subgraph(graph, nodes);
+      if (options.progress) sampling.progress = [&](const SamplingProgress& s) { report(s.done); };
+      const PartitionResult pf = compute_partition_function(sub.graph, factory, sampling, stop);
+      if (pf.interrupted) {
+        ++result.partition_functions;
+        ++progress.partition_functions;
+        progress.samples_done += pf.samples_completed;
+        result.interrupted = true;
+        return;
+      }
+      split.emplace();
+      split->samples = pf.samples_completed;
+      const std::vector<ConsistentCut> best = most_consistent_cuts(sub.graph, pf, 1);
+      if (!best.empty()) {
+        split->region = regions_of_cut(sub.graph, best[0].arcs, &split->children);
+        if (split->children > 2) binarize(sub.graph, pf.value, split->region, split->children);
+        split->splits = split->children >= 2;
+        if (split->splits && result.automatic) {
+          split->measures = split_measures(sub.graph, pf, best[0], split->region, graph.total_area);
+        } else if (split->splits) {
+          split->measures.consistency = best[0].consistency;
+          split->measures.multiplicity = static_cast<double>(best[0].multiplicity) / std::max(pf.samples_completed, 1);
+        }
+      }
+      if (!split->splits) split = ProposedSplit{false, {}, 0, SplitRecord{}, pf.samples_completed};
+      if (options.proposal_cache) options.proposal_cache->store(cache_key, *split);
+    }
     ++result.partition_functions;
     ++progress.partition_functions;
-    progress.samples_done += pf.samples_completed;
-    if (pf.interrupted) {
-      result.interrupted = true;
-      return;
-    }
-    const std::vector<ConsistentCut> best = most_consistent_cuts(sub.graph, pf, 1);
-    if (best.empty()) return;
+    progress.samples_done += split->samples;
+    if (!split->splits) return;
     auto p = std::make_unique<Proposal>();
     p->id = id;
     p->label = label;
     p->nodes = nodes;
-    p->region = regions_of_cut(sub.graph, best[0].arcs, &p->children);
-    if (p->children < 2) return;
-    if (p->children > 2) binarize(sub.graph, pf.value, p->region, p->children);
-    if (result.automatic) {
-      p->measures = split_measures(sub.graph, pf, best[0], p->region, graph.total_area);
-    } else {
-      p->measures.consistency = best[0].consistency;
-      p->measures.multiplicity = static_cast<double>(best[0].multiplicity) / std::max(pf.samples_completed, 1);
-    }
+    p->region = std::move(split->region);
+    p->children = split->children;
+    p->measures = split->measures;
     // ΔJ = Σ J(child) - J(segment), with children's cuts measured in the whole graph.
     std::vector<std::vector<int>> child_nodes(p->children);
     for (size_t i = 0; i < nodes.size(); ++i) child_nodes[p->region[i]].push_back(nodes[i]);

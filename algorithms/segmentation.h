@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,8 @@ struct SegmentationProgress {
 // at a time) and after every split; observes only.
 using SegmentationProgressCallback = std::function<void(const SegmentationProgress&)>;
 
+class ProposalCache;
+
 struct HierarchicalSegmentationOptions {
   int num_segments = 0;          // K; 0 = automatic
   int max_segments = 20;         // bound for automatic K
@@ -69,6 +72,7 @@ struct HierarchicalSegmentationOptions {
   int min_segment_nodes = 8;     // smaller segments are not split further
   AutoStopRule auto_rule;
   SegmentationProgressCallback progress;  // optional
+  ProposalCache* proposal_cache = nullptr;  // optional: reuse finished proposals
 };
 
 // One applied split and the measures a stopping rule may use. "Length" is
@@ -91,6 +95,34 @@ struct SplitRecord {
   double half_agreement = 0.0;   // Jaccard overlap of the most consistent cuts of the two halves of the samples
 };
 
+// What one proposal's partition function decided for a segment: the split of
+// its most consistent cut (region = child index of each of the segment's
+// nodes, in the order the segmentation lists them) and its measures, or none.
+// A pure function of the proposal's key, so a finished one can be kept and reused.
+struct ProposedSplit {
+  bool splits = false;
+  std::vector<int> region;
+  int children = 0;
+  SplitRecord measures;          // consistency ... half_agreement (step and costs are filled in when applied)
+  int samples = 0;               // samples of the partition function behind it
+};
+
+// Finished proposals kept across runs (the CLI keeps them in a journal file
+// beside its output), so a segmentation restarted after a kill does not
+// recompute them. `key` identifies the proposal within one graph and method
+// (proposal_key); the cache must be specific to those. Calls are serialized.
+class ProposalCache {
+ public:
+  virtual ~ProposalCache() = default;
+  virtual std::optional<ProposedSplit> find(const std::string& key) = 0;
+  virtual void store(const std::string& key, const ProposedSplit& split) = 0;
+};
+
+// SHA-256 (hex) of the segment's node list and what decides its proposal: the
+// seed, samples and weighting of its partition function, and whether the
+// automatic-K measures are computed.
+std::string proposal_key(const std::vector<int>& nodes, const PartitionOptions& sampling, bool automatic);
+
 struct HierarchicalSegmentationResult {
   std::vector<int> labels;       // per node, 0..num_segments-1, each label connected
   int num_segments = 0;
@@ -100,6 +132,7 @@ struct HierarchicalSegmentationResult {
   std::vector<SplitRecord> all_splits;
   std::vector<std::pair<int, std::vector<int>>> moves;  // (new label, nodes), one per new segment
   int partition_functions = 0;       // computed (including unused proposals)
+  int proposals_reused = 0;          // of them taken from the proposal cache
   double seconds = 0.0;
   bool interrupted = false;
   bool automatic = false;

@@ -9,6 +9,7 @@ endif()
 
 add_library(randcuts_harness SHARED
   cli/cli.cpp
+  cli/checkpoint.cpp
   cli/cli_common.cpp
   cli/cmd_compare.cpp
   cli/cmd_deform.cpp

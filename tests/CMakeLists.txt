@@ -41,6 +41,7 @@ set(RANDCUTS_TESTS
   test_deformation
   test_boundary_refinement
   test_settings
+  test_checkpoint
 )
 foreach(t ${RANDCUTS_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <new>
 
@@ -43,6 +44,11 @@ int report_errors(F&& body) {
     return interrupt_exit_code();
   } catch (const Error& e) {
     std::cerr << "randcuts: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A folder that cannot be created or listed (read-only, a path through a file): an input error.
+    std::cerr << "randcuts: error: " << (e.path1().empty() ? std::string() : e.path1().string() + ": ")
+              << e.code().message() << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "randcuts: error: out of memory\n";

@@ -123,6 +123,7 @@ Json sampling_json(const PartitionOptions& o, const PartitionResult& r) {
   return {{"seed", o.seed},
           {"samples_requested", r.samples_requested},
           {"samples_completed", r.samples_completed},
+          {"samples_resumed", r.samples_resumed},
           {"interrupted", r.interrupted},
           {"threads", r.threads},
           {"weighting", to_string(o.weighting)}};
@@ -144,6 +145,11 @@ ShardArg parse_shard(const std::string& text) {
     throw InvalidArgumentError("--shard must be i/n with 1 <= i <= n, not '" + text + "'");
   }
   return shard;
+}
+
+void add_checkpoint_option(CLI::App& cmd, bool& no_checkpoint) {
+  cmd.add_flag("--no-checkpoint", no_checkpoint,
+               "keep no journal of finished work beside the output (a killed run then starts over)");
 }
 
 void add_quiet_option(CLI::App& cmd, bool& quiet) {

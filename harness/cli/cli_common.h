@@ -96,6 +96,8 @@ ShardArg parse_shard(const std::string& text);
 // the library's callbacks into a ProgressMeter (one updating line on a
 // terminal, a line every few seconds otherwise); the meter must outlive the run.
 void add_quiet_option(CLI::App& cmd, bool& quiet);
+// --no-checkpoint: no journal of finished samples/proposals (harness/cli/checkpoint.h).
+void add_checkpoint_option(CLI::App& cmd, bool& no_checkpoint);
 SamplingProgressCallback sampling_progress(ProgressMeter& meter, const std::string& what);
 SegmentationProgressCallback segmentation_progress(ProgressMeter& meter, const std::string& what);
 

@@ -2,6 +2,7 @@
 #include "algorithms/errors.h"
 #include "algorithms/parallel.h"
 #include "algorithms/mesh_io.h"
+#include "harness/cli/checkpoint.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/cli_state.h"
@@ -12,6 +13,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 namespace randcuts {
 
@@ -31,6 +33,7 @@ struct PartitionArgs {
   int save_samples = 0;
   std::string samples_dir;
   bool quiet = false;
+  bool no_checkpoint = false;
 };
 
 void add_common(CLI::App& cmd, PartitionArgs& a) {
@@ -44,6 +47,7 @@ void add_common(CLI::App& cmd, PartitionArgs& a) {
   cmd.add_option("--save-samples", a.save_samples, "write the first N sampled segmentations as .seg files");
   cmd.add_option("--samples-dir", a.samples_dir, "folder for --save-samples (sample_0000.seg, ...)");
   add_quiet_option(cmd, a.quiet);
+  add_checkpoint_option(cmd, a.no_checkpoint);
 }
 
 // Output paths after the deprecated spellings are mapped (see cli_common.h).
@@ -132,10 +136,22 @@ void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
   options.track_convergence = !a.convergence.empty();
   const LoadedMesh m = load_mesh(a.mesh, a.graph.options());
   const MeshContext ctx{m.mesh, m.graph};
+  const std::string what = with_cuts ? "cuts" : "partition";
+  // Finished samples go to a journal beside the main output (harness/cli/checkpoint.h).
+  std::optional<SampleJournal> journal;
+  const std::string journal_path = a.no_checkpoint || !registry.get(values.method()).create_segmenter
+                                       ? ""
+                                       : journal_path_for(with_cuts ? paths.cuts : paths.csv);
+  if (!journal_path.empty()) {
+    journal.emplace(journal_path, sampling_journal_config(m.sha256, values, options, a.graph.options(), registry));
+    std::cerr << journal->resume_note(what, options.samples);
+  }
   ProgressMeter meter(!a.quiet);
-  options.progress = sampling_progress(meter, with_cuts ? "cuts" : "partition");
+  options.progress = sampling_progress(meter, what);
+  if (journal) journal->attach(options, meter);
   const PartitionResult result = partition_function_of(ctx, registry, values, options, &interrupt_flag());
   meter.finish();
+  if (journal) journal->journal().flush();
 
   std::vector<std::pair<std::string, std::string>> outputs;
   if (!paths.csv.empty()) {
@@ -191,8 +207,17 @@ void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
     write_json_file(paths.meta, j);
     outputs.emplace_back("run metadata", paths.meta);
   }
-  std::cerr << values.method() << ": " << result.samples_completed << " samples in " << result.seconds << " s ("
-            << result.threads << " threads)\n";
+  std::cerr << values.method() << ": " << result.samples_completed << " samples";
+  if (result.samples_resumed > 0) std::cerr << " (" << result.samples_resumed << " resumed)";
+  std::cerr << " in " << result.seconds << " s (" << result.threads << " threads)\n";
+  if (journal) {
+    if (result.interrupted) {
+      std::cerr << what << ": finished samples kept in " << journal->journal().path()
+                << "; the same command continues from them\n";
+    } else {
+      journal->journal().remove();
+    }
+  }
   print_outputs(outputs);
   command_exit_code() = finish_status(result.interrupted);
 }

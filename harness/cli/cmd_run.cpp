@@ -3,6 +3,7 @@
 #include "algorithms/mesh_io.h"
 #include "algorithms/parallel.h"
 #include "datasets/psb.h"
+#include "harness/cli/checkpoint.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/cli_state.h"
@@ -13,6 +14,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace randcuts {
 
@@ -26,6 +28,7 @@ void add_run_command(CLI::App& app, Registry& registry) {
     SegmentationArgs segmentation;
     bool quiet = false;
     bool no_view = false;
+    bool no_checkpoint = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -38,6 +41,7 @@ void add_run_command(CLI::App& app, Registry& registry) {
   add_segmentation_options(*cmd, a->segmentation);
   add_graph_options(*cmd, a->graph);
   add_quiet_option(*cmd, a->quiet);
+  add_checkpoint_option(*cmd, a->no_checkpoint);
   cmd->add_flag("--no-view", a->no_view, "do not write view.html (the interactive viewer page)");
   cmd->callback([a, &registry] {
     const auto t0 = Clock::now();
@@ -50,11 +54,29 @@ void add_run_command(CLI::App& app, Registry& registry) {
     ensure_writable_directory(dir);
     std::vector<std::pair<std::string, std::string>> outputs;
 
+    // Journals of finished samples and proposals (harness/cli/checkpoint.h),
+    // kept until the whole folder is written.
+    const bool sampled = registry.get(values.method()).create_segmenter != nullptr;
+    std::optional<SampleJournal> sample_journal;
+    std::optional<ProposalJournal> proposal_journal;
+    if (!a->no_checkpoint && sampled) {
+      sample_journal.emplace(dir + "/partition.journal",
+                             sampling_journal_config(m.sha256, values, sampling, a->graph.options(), registry));
+      std::cerr << sample_journal->resume_note("run", sampling.samples);
+      proposal_journal.emplace(dir + "/segmentation.journal",
+                               proposal_journal_config(m.sha256, values, seg_options.sampling, seg_options.graph,
+                                                       seg_options.max_faces, registry));
+      std::cerr << proposal_journal->resume_note("run");
+      seg_options.proposal_cache = &*proposal_journal;
+    }
+
     // 1. Partition function and most consistent cuts on the full mesh.
     ProgressMeter partition_meter(!a->quiet);
     sampling.progress = sampling_progress(partition_meter, "run: partition function");
+    if (sample_journal) sample_journal->attach(sampling, partition_meter);
     const PartitionResult pf = partition_function_of(MeshContext{m.mesh, m.graph}, registry, values, sampling, &interrupt_flag());
     partition_meter.finish();
+    if (sample_journal) sample_journal->journal().flush();
     write_partition_csv(dir + "/partition.csv", m.graph, pf.value);
     outputs.emplace_back("partition function", dir + "/partition.csv");
     write_partition_ply(dir + "/partition.ply", m.mesh, m.graph, pf.value);
@@ -82,6 +104,10 @@ void add_run_command(CLI::App& app, Registry& registry) {
       outputs.emplace_back("segmentation", dir + "/segmentation.seg");
       write_segmentation_ply(dir + "/segmentation.ply", m.mesh, seg.face_labels);
       outputs.emplace_back("segmentation (PLY)", dir + "/segmentation.ply");
+    } else {
+      // No segmentation this time: one left from an earlier run must not pass for this run's.
+      std::error_code ignored;
+      for (const char* name : {"/segmentation.seg", "/segmentation.ply"}) std::filesystem::remove(dir + name, ignored);
     }
     Json j = provenance_json(command_line(), registry);
     j["command"] = "run";
@@ -109,8 +135,19 @@ void add_run_command(CLI::App& app, Registry& registry) {
         outputs.emplace_back("viewer page", dir + "/view.html");
       }
     }
-    std::cerr << values.method() << ": " << pf.samples_completed << " samples in " << pf.seconds << " s; "
-              << seg.num_segments << " segments\n";
+    std::cerr << values.method() << ": " << pf.samples_completed << " samples";
+    if (pf.samples_resumed > 0) std::cerr << " (" << pf.samples_resumed << " resumed)";
+    std::cerr << " in " << pf.seconds << " s; " << seg.num_segments << " segments";
+    if (seg.hierarchy.proposals_reused > 0) std::cerr << " (" << seg.hierarchy.proposals_reused << " proposals resumed)";
+    std::cerr << "\n";
+    if (sample_journal) {
+      if (pf.interrupted || seg.interrupted) {
+        std::cerr << "run: finished work kept in " << dir << "/*.journal; the same command continues from it\n";
+      } else {
+        sample_journal->journal().remove();
+        proposal_journal->journal().remove();
+      }
+    }
     print_outputs(outputs);
     command_exit_code() = finish_status(pf.interrupted || seg.interrupted);
   });

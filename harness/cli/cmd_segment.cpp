@@ -3,6 +3,7 @@
 #include "algorithms/mesh_io.h"
 #include "algorithms/parallel.h"
 #include "datasets/psb.h"
+#include "harness/cli/checkpoint.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/cli_state.h"
@@ -12,6 +13,7 @@
 
 #include <charconv>
 #include <iostream>
+#include <optional>
 
 namespace randcuts {
 
@@ -74,6 +76,7 @@ struct SegmentArgs {
     SamplingArgs sampling;
     SegmentationArgs segmentation;
     bool quiet = false;
+    bool no_checkpoint = false;
 };
 
 // `segment --edge-function F.csv`: the fixed-function driver (algorithms/edge_function_segmentation.h).
@@ -138,6 +141,7 @@ void add_segment_command(CLI::App& app, Registry& registry) {
   cmd->add_option("--ply", a->ply, "also write a PLY with a label and a colour per face");
   add_meta_option(*cmd, a->meta);
   add_quiet_option(*cmd, a->quiet);
+  add_checkpoint_option(*cmd, a->no_checkpoint);
   auto* method_option = cmd->get_option("--method");
   cmd->add_option("--edge-function", a->edge_function,
                   "segment a given per-edge function (CSV v0,v1,value, one row per interior edge) instead of sampling: "
@@ -159,6 +163,16 @@ void add_segment_command(CLI::App& app, Registry& registry) {
     const PartitionOptions sampling = a->sampling.options();
     SegmentPipelineOptions options = a->segmentation.options(sampling, a->graph.options());
     const LoadedMesh m = load_mesh(a->mesh, a->graph.options());
+    // Finished proposals go to a journal beside the output (harness/cli/checkpoint.h).
+    std::optional<ProposalJournal> journal;
+    const std::string journal_path =
+        a->no_checkpoint || !registry.get(values.method()).create_segmenter ? "" : journal_path_for(a->seg);
+    if (!journal_path.empty()) {
+      journal.emplace(journal_path, proposal_journal_config(m.sha256, values, options.sampling, options.graph,
+                                                            options.max_faces, registry));
+      std::cerr << journal->resume_note("segment");
+      options.proposal_cache = &*journal;
+    }
     ProgressMeter meter(!a->quiet);
     options.progress = segmentation_progress(meter, "segment");
     const SegmentPipelineResult r = segment_mesh(m.mesh, m.graph, registry, values, options, &interrupt_flag());
@@ -185,7 +199,17 @@ void add_segment_command(CLI::App& app, Registry& registry) {
       outputs.emplace_back("run metadata", meta_path);
     }
     std::cerr << values.method() << ": " << r.num_segments << " segments"
-              << (r.decimated ? " (segmented at " + with_commas(r.working_faces) + " faces)" : "") << "\n";
+              << (r.decimated ? " (segmented at " + with_commas(r.working_faces) + " faces)" : "");
+    if (r.hierarchy.proposals_reused > 0) std::cerr << " (" << r.hierarchy.proposals_reused << " proposals resumed)";
+    std::cerr << "\n";
+    if (journal) {
+      if (r.interrupted) {
+        std::cerr << "segment: finished proposals kept in " << journal->journal().path()
+                  << "; the same command continues from them\n";
+      } else {
+        journal->journal().remove();
+      }
+    }
     print_outputs(outputs);
     command_exit_code() = finish_status(r.interrupted);
   });

@@ -137,8 +137,9 @@ def volatile_paths(a, b, path=()):
     return set() if a == b else {path}
 
 
-# Provenance that records when and how fast, never what: ignored wherever it appears.
-TIME_KEYS = {"started_utc", "timings_seconds", "seconds", "unit_seconds"}
+# Provenance that records when, how fast and how much was resumed, never what:
+# ignored wherever it appears.
+TIME_KEYS = {"started_utc", "timings_seconds", "seconds", "unit_seconds", "samples_resumed", "proposals_reused"}
 
 
 def is_time(name):
@@ -201,6 +202,11 @@ class Reference:
 
 def temp_file(rel):
     return os.path.basename(rel).startswith(".") and ".tmp." in os.path.basename(rel)
+
+
+def journal(rel):
+    """A checkpoint journal beside an output (harness/cli/checkpoint.h): there while work is unfinished."""
+    return rel.endswith(".journal")
 
 
 def interrupted_output_ok(rel, data):
@@ -301,7 +307,7 @@ def sequence(cli, argv_of, out, unit_dir, ref, sig, rng, kills):
             elif rc != expected:
                 problems.append(f"{sig} at {at:.2f}: exit {rc}, expected {expected}: {''.join(r.lines[-3:])}")
             for rel, data in visible.items():
-                if ref.same(rel, data):
+                if ref.same(rel, data) or journal(rel):
                     continue
                 if sig != "SIGKILL" and interrupted_output_ok(rel, data):
                     continue
