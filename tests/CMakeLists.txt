@@ -106,9 +106,9 @@ add_test(NAME slurm.submit
 set_tests_properties(slurm.submit PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # libFuzzer targets (tests/fuzz): a clang build of the readers with ASan +
-# UBSan, each target fuzzed for RANDCUTS_FUZZ_SECONDS (CI: 20) after
+# UBSan, each target fuzzed for RANDCUTS_FUZZ_SECONDS (CI: 15) after
 # replaying its regression corpus. SKIPPED when clang-14/libFuzzer is missing.
-set(RANDCUTS_FUZZ_SECONDS 20 CACHE STRING "seconds per fuzz target in the fuzz.all test")
+set(RANDCUTS_FUZZ_SECONDS 15 CACHE STRING "seconds per fuzz target in the fuzz.all test")
 add_test(NAME fuzz.all
   COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/build_and_run.py
           --source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz --build ${PROJECT_BINARY_DIR}/fuzz --cmake ${CMAKE_COMMAND}

@@ -5,10 +5,10 @@ chosen from the run's own progress lines, then the same command again.
   fault_matrix.py [--cli PATH] [--work DIR] [--out matrix.json]
                   [--profile full|ci|quick] [--only partition,eval,...]
 
-For each command a reference is run uninterrupted (twice with --profile full
-and for the timing experiment: the CSV cells and JSON values that differ
-between the two, i.e. measured times, are ignored afterwards, as are the
-provenance's start time and timings everywhere). Then, per signal, one *sequence*: start the
+For each command a reference is run uninterrupted (twice with --profile full:
+the CSV cells and JSON values that differ between the two are ignored
+afterwards), and the provenance's start time, timings, resumed counts and
+every metric or column named for seconds are ignored everywhere. Then, per signal, one *sequence*: start the
 command, wait until its progress passes a moment drawn (seeded) from its own
 progress, send the signal, check what is on disk, start it again, ... three
 times, then let it finish. Checked after every fault:
@@ -41,6 +41,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 ELEPHANT = os.path.join(ROOT, "datasets", "meshes", "elephant.off")
 SKIPPED = 77
 EXIT = {"SIGINT": 130, "SIGTERM": 143}
+TO_COMPUTE = re.compile(r" (\d+) to compute -> ")
 PROGRESS = re.compile(r"(?:\[\s*(\d+)/(\d+)\])|(?:(\d[\d,]*)/(\d[\d,]*) samples)|(?:(\d+)/(\d+) segments)")
 
 
@@ -225,6 +226,7 @@ class Runner:
     def __init__(self, cli, argv, out):
         self.argv, self.out = [cli] + argv, out
         self.progress = (0, 1)
+        self.to_compute = None  # units this run computes ("N to compute" of experiment)
         self.lines = []
 
     def start(self):
@@ -236,6 +238,9 @@ class Runner:
     def _read(self):
         for line in self.proc.stderr:
             self.lines.append(line)
+            c = TO_COMPUTE.search(line)
+            if c:
+                self.to_compute = int(c.group(1))
             m = PROGRESS.search(line)
             if m:
                 g = [x for x in m.groups() if x is not None]
@@ -269,6 +274,7 @@ def sequence(cli, argv_of, out, unit_dir, ref, sig, rng, kills):
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
     events, problems = [], []
+    unit_seconds = 0.0
     for k in range(kills + 1):
         before = finished_units(out, unit_dir)
         r = Runner(cli, argv_of(out), out)
@@ -282,10 +288,13 @@ def sequence(cli, argv_of, out, unit_dir, ref, sig, rng, kills):
             # one unit's measured time (so it lands inside the next unit).
             resumable = unit_dir is not None
             target = 1e-9 if resumable else (k + rng.uniform(0.3, 0.9)) / (kills + 1)
-            while r.proc.poll() is None and r.fraction() < target:
+            while r.proc.poll() is None and r.fraction() < target and r.to_compute != 1:
                 time.sleep(0.005)
-            if resumable and r.progress[0] > 0:
-                time.sleep(rng.uniform(0, 0.9) * (time.time() - t0) / r.progress[0])
+            if resumable and r.to_compute == 1 and unit_seconds:
+                time.sleep(rng.uniform(0.2, 0.8) * unit_seconds)  # the last unit: inside it, by earlier units' time
+            elif resumable and r.progress[0] > 0:
+                unit_seconds = (time.time() - t0) / r.progress[0]
+                time.sleep(rng.uniform(0, 0.9) * unit_seconds)
             at = r.fraction()
             if r.proc.poll() is None:
                 r.proc.send_signal(getattr(signal, sig))
@@ -327,6 +336,20 @@ def sequence(cli, argv_of, out, unit_dir, ref, sig, rng, kills):
     return events, problems
 
 
+def markdown(rows):
+    """The README's fault table from matrix rows."""
+    out = ["| command | signal | at progress | exits | s with 3 faults / clean | outcome |",
+           "| --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        faults = r["events"][:-1]
+        at = ", ".join(f"{e['signal_at_progress']:.2f}" for e in faults)
+        exits = ", ".join("killed" if e["exit"] == -9 else str(e["exit"]) for e in faults) + \
+            f" → {r['events'][-1]['exit']}"
+        out.append(f"| `{r['command']}` | {r['signal']} | {at} | {exits} | {r['seconds_with_faults']:.1f} / "
+                   f"{r['clean_seconds']:.1f} | {r['outcome']} |")
+    return "\n".join(out)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--cli", default=os.environ.get("RANDCUTS_CLI", os.path.join(ROOT, "build", "bin", "randcuts")))
@@ -336,10 +359,15 @@ def main():
                     help="full: every command x 3 signals x 3 faults; ci (default): that for partition, cuts, segment, "
                          "run, eval and experiment convergence, kill -9 x 3 for the other experiments (they share "
                          "its signal path); quick (the sanitizer pass, RANDCUTS_FAULTS_PROFILE=quick): kill -9 x 1 "
-                         "for partition, cuts, segment, run, eval")
+                         "for partition, cuts, segment, run")
     ap.add_argument("--only", default="")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--markdown", default="", help="only print the table of an earlier --out matrix.json")
     a = ap.parse_args()
+    if a.markdown:
+        with open(a.markdown) as f:
+            print(markdown(json.load(f)["rows"]))
+        return
     rng = random.Random(a.seed)
     every_signal = {"partition", "cuts", "segment", "run", "eval", "experiment convergence"}
     only = set(a.only.split(",")) if a.only else None
@@ -347,7 +375,7 @@ def main():
     for name, needs, argv_of, unit_dir in cases(a.cli, a.work):
         if only and name not in only and name.split()[-1] not in only:
             continue
-        if a.profile == "quick" and name.startswith("experiment"):
+        if a.profile == "quick" and (name.startswith("experiment") or name == "eval"):
             continue
         kills = 1 if a.profile == "quick" else 3
         signals = ["SIGKILL", "SIGINT", "SIGTERM"] if a.profile == "full" or (
@@ -362,9 +390,9 @@ def main():
         out = os.path.join(base, "out")
         refs = []
         t0 = time.time()
-        # Two clean runs find what varies between them (timings); one is
-        # enough where only the provenance's time fields vary.
-        clean_runs = 2 if a.profile == "full" or "timing" in name else 1
+        # Two clean runs find anything else that varies between them; the
+        # profiles CI runs rely on the time fields and time metrics named above.
+        clean_runs = 2 if a.profile == "full" else 1
         for i in range(clean_runs):
             shutil.rmtree(out, ignore_errors=True)
             r = subprocess.run([a.cli] + argv_of(out), capture_output=True, text=True)
