@@ -13,7 +13,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace randcuts {
 namespace {
@@ -136,16 +139,18 @@ TEST_F(SettingsCli, LabelsAndOptionsReachTheCsvAndProvenance) {
   EXPECT_EQ(meta["settings"]["settings"][1]["label"], "noisy-weights");
   EXPECT_EQ(meta["settings"]["settings"][1]["options"]["weight_noise"], "0.5");
   EXPECT_EQ(meta["options"]["settings_file"]["sha256"].get<std::string>().size(), 64u);
-  // The two settings differ only in their options, and so do their results.
+  // The two settings differ only in their options, and so do their results
+  // (the whole error curve: its first value alone can be 1 for both).
   std::istringstream in(csv);
-  std::map<std::string, std::string> first_value;
+  std::map<std::string, std::vector<std::string>> curve;
   for (std::string line; std::getline(in, line);) {
     if (line.find(",max_error,") == std::string::npos) continue;
     const std::string label = line.find(",plain,") != std::string::npos ? "plain" : "noisy";
-    if (!first_value.count(label)) first_value[label] = line.substr(line.rfind(',') + 1);
+    curve[label].push_back(line.substr(line.rfind(',') + 1));
   }
-  ASSERT_EQ(first_value.size(), 2u);
-  EXPECT_NE(first_value["plain"], first_value["noisy"]);
+  ASSERT_EQ(curve.size(), 2u);
+  ASSERT_EQ(curve["plain"].size(), curve["noisy"].size());
+  EXPECT_NE(curve["plain"], curve["noisy"]);
 
   // Same label, changed option: the unit is computed again, never reused.
   write("two.json", R"([{"label": "plain", "method": "mincut"},

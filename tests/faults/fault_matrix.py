@@ -350,6 +350,12 @@ def markdown(rows):
     return "\n".join(out)
 
 
+# The costliest experiments; their unit loop and resume path are those of the
+# others, which CI runs. `--profile full` runs them (README fault table).
+CI_LEAVES_TO_FULL = {"experiment tessellation", "experiment pose", "experiment intra-class",
+                     "experiment randomization"}
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--cli", default=os.environ.get("RANDCUTS_CLI", os.path.join(ROOT, "build", "bin", "randcuts")))
@@ -357,8 +363,8 @@ def main():
     ap.add_argument("--out", default="")
     ap.add_argument("--profile", choices=["full", "ci", "quick"], default=os.environ.get("RANDCUTS_FAULTS_PROFILE", "ci"),
                     help="full: every command x 3 signals x 3 faults; ci (default): that for partition, cuts, segment, "
-                         "run, eval and experiment convergence, kill -9 x 3 for the other experiments (they share "
-                         "its signal path); quick (the sanitizer pass, RANDCUTS_FAULTS_PROFILE=quick): kill -9 x 1 "
+                         "run, eval and experiment convergence, kill -9 x 3 for experiment timing, noise, "
+                         "registration and deformation (they share its signal path); quick (the sanitizer pass, RANDCUTS_FAULTS_PROFILE=quick): kill -9 x 1 "
                          "for partition, cuts, segment, run")
     ap.add_argument("--only", default="")
     ap.add_argument("--seed", type=int, default=1)
@@ -376,6 +382,9 @@ def main():
         if only and name not in only and name.split()[-1] not in only:
             continue
         if a.profile == "quick" and (name.startswith("experiment") or name == "eval"):
+            continue
+        if a.profile == "ci" and name in CI_LEAVES_TO_FULL:
+            print(f"     {name}: in --profile full only (CI time)", flush=True)
             continue
         kills = 1 if a.profile == "quick" else 3
         signals = ["SIGKILL", "SIGINT", "SIGTERM"] if a.profile == "full" or (
