@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 
 namespace fs = std::filesystem;
 
@@ -162,6 +163,14 @@ void Journal::remove() {
   file_.reset();
   std::error_code ec;
   fs::remove(path_, ec);
+}
+
+void Journal::finish(bool interrupted, const std::string& what, const std::string& items) {
+  if (!interrupted) {
+    remove();
+    return;
+  }
+  std::cerr << what << ": finished " << items << " kept in " << path_ << "; the same command continues from them\n";
 }
 
 std::string journal_path_for(const std::string& output) {

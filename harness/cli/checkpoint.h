@@ -52,6 +52,9 @@ class Journal {
   void flush_if_due();
   // Deletes the file (the outputs it served are written).
   void remove();
+  // End of the command: removes the journal, or after an interruption keeps
+  // it and says so on stderr ("<what>: finished <items> kept in ...").
+  void finish(bool interrupted, const std::string& what, const std::string& items);
 
   // Seconds between flushes while sampling: $RANDCUTS_CHECKPOINT_INTERVAL,
   // default 0.05. 0 flushes after every record.

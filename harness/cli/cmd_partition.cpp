@@ -210,14 +210,7 @@ void run(const PartitionArgs& a, bool with_cuts, const Registry& registry) {
   std::cerr << values.method() << ": " << result.samples_completed << " samples";
   if (result.samples_resumed > 0) std::cerr << " (" << result.samples_resumed << " resumed)";
   std::cerr << " in " << result.seconds << " s (" << result.threads << " threads)\n";
-  if (journal) {
-    if (result.interrupted) {
-      std::cerr << what << ": finished samples kept in " << journal->journal().path()
-                << "; the same command continues from them\n";
-    } else {
-      journal->journal().remove();
-    }
-  }
+  if (journal) journal->journal().finish(result.interrupted, what, "samples");
   print_outputs(outputs);
   command_exit_code() = finish_status(result.interrupted);
 }

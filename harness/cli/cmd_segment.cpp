@@ -202,14 +202,7 @@ void add_segment_command(CLI::App& app, Registry& registry) {
               << (r.decimated ? " (segmented at " + with_commas(r.working_faces) + " faces)" : "");
     if (r.hierarchy.proposals_reused > 0) std::cerr << " (" << r.hierarchy.proposals_reused << " proposals resumed)";
     std::cerr << "\n";
-    if (journal) {
-      if (r.interrupted) {
-        std::cerr << "segment: finished proposals kept in " << journal->journal().path()
-                  << "; the same command continues from them\n";
-      } else {
-        journal->journal().remove();
-      }
-    }
+    if (journal) journal->journal().finish(r.interrupted, "segment", "proposals");
     print_outputs(outputs);
     command_exit_code() = finish_status(r.interrupted);
   });
