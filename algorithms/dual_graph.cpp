@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 #include <numeric>
 
@@ -308,6 +310,112 @@ InducedSubgraph induced_subgraph(const DualGraph& parent, const std::vector<int>
     const int pu = parent.node_of_face[f];
     if (pu >= 0) g.node_of_face[f] = local[pu];
   }
+  return out;
+}
+
+namespace {
+
+// Interleaves the low 21 bits of x, y, z (x lowest).
+uint64_t morton_code(uint32_t x, uint32_t y, uint32_t z) {
+  auto spread = [](uint64_t v) {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  return spread(x) | spread(y) << 1 | spread(z) << 2;
+}
+
+}  // namespace
+
+InducedSubgraph reorder_for_locality(const DualGraph& graph) {
+  const int n = graph.num_nodes(), m = graph.num_arcs();
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -lo;
+  for (const Vec3& c : graph.node_centroid) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
+  const double scale = 2097151.0 / extent;
+  auto cell = [&](double v, double low) {
+    const double q = (v - low) * scale;
+    return static_cast<uint32_t>(std::isfinite(q) ? std::clamp(q, 0.0, 2097151.0) : 0.0);
+  };
+  std::vector<std::pair<uint64_t, int>> keyed(n);
+  for (int u = 0; u < n; ++u) {
+    const Vec3& c = graph.node_centroid[u];
+    keyed[u] = {morton_code(cell(c.x(), lo.x()), cell(c.y(), lo.y()), cell(c.z(), lo.z())), u};
+  }
+  std::sort(keyed.begin(), keyed.end());  // ties by node index: deterministic
+
+  InducedSubgraph out;
+  DualGraph& g = out.graph;
+  out.parent_node.resize(n);
+  std::vector<int> position(n);
+  for (int i = 0; i < n; ++i) {
+    out.parent_node[i] = keyed[i].second;
+    position[keyed[i].second] = i;
+  }
+  g.options = graph.options;
+  g.node_area.resize(n);
+  g.node_centroid.resize(n);
+  g.node_face.resize(n);
+  g.component.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const int u = out.parent_node[i];
+    g.node_area[i] = graph.node_area[u];
+    g.node_centroid[i] = graph.node_centroid[u];
+    g.node_face[i] = graph.node_face[u];
+    g.component[i] = graph.component[u];  // the same components, under the same ids
+  }
+  g.num_components = graph.num_components;
+  // Arcs by their new end nodes: counting sort by the first, then insertion
+  // sort of each node's few arcs by the second.
+  std::vector<std::array<int, 2>> ends(m);
+  std::vector<int> start(n + 1, 0);
+  for (int a = 0; a < m; ++a) {
+    const int u = position[graph.arc_nodes[a][0]], v = position[graph.arc_nodes[a][1]];
+    ends[a] = {std::min(u, v), std::max(u, v)};
+    ++start[ends[a][0] + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int>& order = out.parent_arc;
+  order.resize(m);
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int a = 0; a < m; ++a) order[fill[ends[a][0]]++] = a;
+  }
+  for (int u = 0; u < n; ++u) {
+    for (int i = start[u] + 1; i < start[u + 1]; ++i) {
+      const int a = order[i];
+      int j = i;
+      for (; j > start[u] && ends[order[j - 1]][1] > ends[a][1]; --j) order[j] = order[j - 1];
+      order[j] = a;
+    }
+  }
+  auto gather = [&](auto& to, const auto& from) {
+    to.resize(m);
+    for (int i = 0; i < m; ++i) to[i] = from[order[i]];
+  };
+  gather(g.arc_nodes, ends);
+  gather(g.arc_vertices, graph.arc_vertices);
+  gather(g.edge_length, graph.edge_length);
+  gather(g.dihedral_angle, graph.dihedral_angle);
+  gather(g.concavity_weight, graph.concavity_weight);
+  gather(g.cut_cost, graph.cut_cost);
+  gather(g.traversal_cost, graph.traversal_cost);
+  build_csr(g);
+  g.num_input_faces = graph.num_input_faces;
+  g.node_of_face.resize(graph.node_of_face.size());
+  for (size_t f = 0; f < graph.node_of_face.size(); ++f) {
+    const int u = graph.node_of_face[f];
+    g.node_of_face[f] = u >= 0 ? position[u] : -1;
+  }
+  g.total_area = graph.total_area;  // the sum in the input order
   return out;
 }
 

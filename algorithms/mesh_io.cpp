@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 #include <string_view>
+#include <type_traits>
 #include <unordered_map>
 
 namespace randcuts {
@@ -94,27 +95,41 @@ class TextCursor {
     throw InvalidMeshError(name_ + ":" + std::to_string(line_) + ": " + what);
   }
 
-  long long to_int(std::string_view tok, const std::string& what) const {
+  // `what` names the value for an error message: a string, or a callable
+  // returning one, so that a reader builds the text only when it fails (per
+  // token it cost more than the parsing itself).
+  template <class What>
+  long long to_int(std::string_view tok, const What& what) const {
     long long value = 0;
     const auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), value);
     if (ec != std::errc() || ptr != tok.data() + tok.size()) {
-      fail_format("expected an integer for " + what + ", found '" + std::string(tok) + "'");
+      fail_format("expected an integer for " + describe(what) + ", found '" + std::string(tok) + "'");
     }
     return value;
   }
 
-  double to_double(std::string_view tok, const std::string& what) const {
+  template <class What>
+  double to_double(std::string_view tok, const What& what) const {
     double value = 0;
     std::string_view t = tok;
     if (!t.empty() && t.front() == '+') t.remove_prefix(1);
     const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
     if (ec == std::errc::result_out_of_range) {
-      fail_mesh(what + " is out of the range of a double ('" + std::string(tok) + "')");
+      fail_mesh(describe(what) + " is out of the range of a double ('" + std::string(tok) + "')");
     }
     if (ec != std::errc() || ptr != t.data() + t.size()) {
-      fail_format("expected a number for " + what + ", found '" + std::string(tok) + "'");
+      fail_format("expected a number for " + describe(what) + ", found '" + std::string(tok) + "'");
     }
     return value;
+  }
+
+  template <class What>
+  static std::string describe(const What& what) {
+    if constexpr (std::is_invocable_v<const What&>) {
+      return what();
+    } else {
+      return std::string(what);
+    }
   }
 
   static bool is_space(char c) {
@@ -287,7 +302,7 @@ TriangleMesh read_off(const std::string& buffer, const std::string& name) {
     for (int k = 0; k < 3; ++k) {
       const std::string_view t = in.token_in_line();
       if (t.empty()) in.fail_format("vertex " + with_commas(i) + " has fewer than 3 coordinates");
-      v[k] = in.to_double(t, "a coordinate of vertex " + with_commas(i));
+      v[k] = in.to_double(t, [&] { return "a coordinate of vertex " + with_commas(i); });
     }
     check_finite(v, i, name, in.line());
     mesh.vertices.push_back(v);
@@ -299,7 +314,7 @@ TriangleMesh read_off(const std::string& buffer, const std::string& name) {
     if (!in.skip_blank()) {
       in.fail_format("file ends after " + with_commas(f) + " of " + with_commas(nf) + " faces (truncated file?)");
     }
-    const long long n = in.to_int(in.token_in_line(), "the vertex count of face " + with_commas(f));
+    const long long n = in.to_int(in.token_in_line(), [&] { return "the vertex count of face " + with_commas(f); });
     if (n < 3) in.fail_mesh("face " + with_commas(f) + " has " + std::to_string(n) + " vertices; a face needs at least 3");
     poly.clear();  // grows with the indices actually present, never to the declared count
     for (long long k = 0; k < n; ++k) {
@@ -307,7 +322,7 @@ TriangleMesh read_off(const std::string& buffer, const std::string& name) {
       if (t.empty()) {
         in.fail_format("face " + with_commas(f) + " declares " + std::to_string(n) + " vertices but lists " + std::to_string(k));
       }
-      const long long idx = in.to_int(t, "a vertex index of face " + with_commas(f));
+      const long long idx = in.to_int(t, [&] { return "a vertex index of face " + with_commas(f); });
       if (idx < 0 || idx >= nv) {
         in.fail_mesh("face " + with_commas(f) + " refers to vertex " + with_commas(idx) + " but the file has " +
                      with_commas(nv) + " vertices");
@@ -340,7 +355,7 @@ TriangleMesh read_obj(const std::string& buffer, const std::string& name) {
       for (int k = 0; k < 3; ++k) {
         const std::string_view t = in.token_in_line();
         if (t.empty()) in.fail_format("vertex " + with_commas(mesh.num_vertices() + 1) + " has fewer than 3 coordinates");
-        v[k] = in.to_double(t, "a coordinate of vertex " + with_commas(mesh.num_vertices() + 1));
+        v[k] = in.to_double(t, [&] { return "a coordinate of vertex " + with_commas(mesh.num_vertices() + 1); });
       }
       check_finite(v, mesh.num_vertices() + 1, name, in.line());
       mesh.vertices.push_back(v);
@@ -348,7 +363,7 @@ TriangleMesh read_obj(const std::string& buffer, const std::string& name) {
       raw.clear();
       for (std::string_view t = in.token_in_line(); !t.empty(); t = in.token_in_line()) {
         const std::string_view first = t.substr(0, t.find('/'));
-        raw.push_back(in.to_int(first, "a vertex index of face " + with_commas(face_count)));
+        raw.push_back(in.to_int(first, [&] { return "a vertex index of face " + with_commas(face_count); }));
       }
       if (raw.size() < 3) {
         in.fail_mesh("face " + with_commas(face_count) + " has " + std::to_string(raw.size()) +
@@ -563,7 +578,7 @@ TriangleMesh read_ply(const std::string& buffer, const std::string& name) {
         list.clear();
         for (size_t pi = 0; pi < e.properties.size(); ++pi) {
           const auto& p = e.properties[pi];
-          const std::string what = "property '" + p.name + "' of " + e.name + " " + with_commas(i);
+          const auto what = [&] { return "property '" + p.name + "' of " + e.name + " " + with_commas(i); };
           auto next = [&]() {
             const std::string_view t = in.token_in_line();
             if (t.empty()) in.fail_format(e.name + " " + with_commas(i) + " has too few values");
@@ -571,7 +586,7 @@ TriangleMesh read_ply(const std::string& buffer, const std::string& name) {
           };
           if (p.is_list) {
             const long long n = in.to_int(next(), what);
-            if (n < 0) in.fail_format("negative list length in " + what);
+            if (n < 0) in.fail_format("negative list length in " + what());
             for (long long k = 0; k < n; ++k) {
               const std::string_view t = next();
               if (&e == face_el && static_cast<int>(pi) == index_prop) list.push_back(in.to_int(t, what));
@@ -718,7 +733,7 @@ TriangleMesh read_stl_ascii(const std::string& buffer, const std::string& name) 
       for (int k = 0; k < 3; ++k) {
         const std::string_view c = in.token_in_line();
         if (c.empty()) in.fail_format("a vertex of facet " + with_commas(facet) + " has fewer than 3 coordinates");
-        v[k] = in.to_double(c, "a coordinate of facet " + with_commas(facet));
+        v[k] = in.to_double(c, [&] { return "a coordinate of facet " + with_commas(facet); });
       }
       if (!coordinates_in_range(v)) in.fail_mesh("facet " + with_commas(facet) + " has a non-finite coordinate or one beyond ±1e30");
       poly.push_back(weld.add(v));

@@ -105,7 +105,16 @@ void add_search_tree(const DualGraph& graph, const BoundedSearch& search, const 
 
 void MinCutSegmenter::prepare(const DualGraph& graph) {
   prepared_ = &graph;
-  solver_ = std::make_unique<MinCutSolver>(graph, options_.max_flow);
+  // Sampling runs on a copy in surface order (see reorder_for_locality); the
+  // seeds are drawn, the noise applied and the results reported in the
+  // input's order, and the cut is the minimal source side, which does not
+  // depend on the order: samples are bit-identical to sampling `graph` itself.
+  // On the heap: the solver keeps a reference to it, which must survive a move of *this.
+  local_ = std::make_unique<InducedSubgraph>(reorder_for_locality(graph));
+  const DualGraph& g = local_->graph;
+  position_.assign(graph.num_nodes(), -1);
+  for (int i = 0; i < g.num_nodes(); ++i) position_[local_->parent_node[i]] = i;
+  solver_ = std::make_unique<MinCutSolver>(g, options_.max_flow);
   component_nodes_.assign(graph.num_components, {});
   component_area_.assign(graph.num_components, 0.0);
   for (int u = 0; u < graph.num_nodes(); ++u) {
@@ -116,15 +125,24 @@ void MinCutSegmenter::prepare(const DualGraph& graph) {
   for (int u = 0; u < graph.num_nodes(); ++u) {
     if (component_nodes_[graph.component[u]].size() >= 2) eligible_.push_back(u);
   }
+  // Per input component, its arcs in the copy (for the noise: also in input order).
+  local_component_arcs_.clear();
   component_arcs_.clear();
   if (graph.num_components > 1) {
+    local_component_arcs_.assign(graph.num_components, {});
+    for (int a = 0; a < g.num_arcs(); ++a) {
+      local_component_arcs_[graph.component[local_->parent_node[g.arc_nodes[a][0]]]].push_back(a);
+    }
     component_arcs_.assign(graph.num_components, {});
     for (int a = 0; a < graph.num_arcs(); ++a) component_arcs_[graph.component[graph.arc_nodes[a][0]]].push_back(a);
   }
-  capacity_.assign(graph.num_arcs(), 0);
-  capacity_real_.assign(graph.num_arcs(), 0.0);
-  search_s_.prepare(graph, graph.incident_traversal_cost);
-  search_t_.prepare(graph, graph.incident_traversal_cost);
+  local_arc_.assign(graph.num_arcs(), -1);
+  for (int a = 0; a < g.num_arcs(); ++a) local_arc_[local_->parent_arc[a]] = a;
+  capacity_.assign(g.num_arcs(), 0);
+  capacity_real_.assign(g.num_arcs(), 0.0);
+  noise_.clear();
+  search_s_.prepare(g, g.incident_traversal_cost);
+  search_t_.prepare(g, g.incident_traversal_cost);
 }
 
 Segmentation MinCutSegmenter::sample(const DualGraph& graph, Rng& rng) {
@@ -136,12 +154,14 @@ Segmentation MinCutSegmenter::sample(const DualGraph& graph, Rng& rng) {
     return out;
   }
 
-  const int s = eligible_[uniform_index(rng, eligible_.size())];
-  const int comp = graph.component[s];
+  const int s_input = eligible_[uniform_index(rng, eligible_.size())];
+  const int comp = graph.component[s_input];
   const auto& nodes = component_nodes_[comp];
-  int t = s;
-  while (t == s) t = nodes[uniform_index(rng, nodes.size())];
+  int t_input = s_input;
+  while (t_input == s_input) t_input = nodes[uniform_index(rng, nodes.size())];
   const double size = options_.s_max > options_.s ? uniform_real(rng, options_.s, options_.s_max) : options_.s;
+  const DualGraph& g = local_->graph;
+  const int s = position_[s_input], t = position_[t_input];
 
   // Relative distance of an arc from the seeds: with a = distance from s to
   // the nearer face of the arc and b likewise from t, d = min(a, b) / (a + b).
@@ -154,19 +174,32 @@ Segmentation MinCutSegmenter::sample(const DualGraph& graph, Rng& rng) {
   SearchLimit limit_s;
   limit_s.target = t;
   limit_s.target_factor = factor;
-  search_s_.run(graph, graph.incident_traversal_cost, s, dist_s_, limit_s);
+  search_s_.run(g, g.incident_traversal_cost, s, dist_s_, limit_s);
   SearchLimit limit_t;
   limit_t.max_distance = factor * dist_s_[t];
-  search_t_.run(graph, graph.incident_traversal_cost, t, dist_t_, limit_t);
+  search_t_.run(g, g.incident_traversal_cost, t, dist_t_, limit_t);
   const double radius = limit_t.max_distance;
 
+  // Noise factors are drawn in the input's arc order (the generator's sequence
+  // must not depend on the copy's order).
+  const bool noisy = options_.weight_noise > 0;
+  if (noisy) {
+    noise_.resize(g.num_arcs());
+    auto draw = [&](int a) { noise_[local_arc_[a]] = std::exp(options_.weight_noise * standard_normal(rng)); };
+    if (component_arcs_.empty()) {
+      for (int a = 0; a < graph.num_arcs(); ++a) draw(a);
+    } else {
+      for (int a : component_arcs_[comp]) draw(a);
+    }
+  }
+
   // Capacities of the arcs of this component; all others stay 0.
-  const int* arc_list = component_arcs_.empty() ? nullptr : component_arcs_[comp].data();
-  const int arc_count = arc_list ? static_cast<int>(component_arcs_[comp].size()) : graph.num_arcs();
+  const int* arc_list = local_component_arcs_.empty() ? nullptr : local_component_arcs_[comp].data();
+  const int arc_count = arc_list ? static_cast<int>(local_component_arcs_[comp].size()) : g.num_arcs();
   const double* ds = dist_s_.data();
   const double* dt = dist_t_.data();
-  const double* cut_cost = graph.cut_cost.data();
-  const std::array<int, 2>* ends = graph.arc_nodes.data();
+  const double* cut_cost = g.cut_cost.data();
+  const std::array<int, 2>* ends = g.arc_nodes.data();
   double* real = capacity_real_.data();
   double max_capacity = 0.0;
   for (int i = 0; i < arc_count; ++i) {
@@ -179,7 +212,7 @@ Segmentation MinCutSegmenter::sample(const DualGraph& graph, Rng& rng) {
       const double sum = da + db;
       c *= mincut_distance_penalty(sum > 0 ? std::min(da, db) / sum : 0.0, size);
     }
-    if (options_.weight_noise > 0) c *= std::exp(options_.weight_noise * standard_normal(rng));
+    if (noisy) c *= noise_[a];
     real[a] = c;
     max_capacity = std::max(max_capacity, c);
   }
@@ -197,7 +230,7 @@ Segmentation MinCutSegmenter::sample(const DualGraph& graph, Rng& rng) {
   // are equally far (see BoykovKolmogorovFlow::solve).
   const InitialFlowTrees* trees = nullptr;
   if (options_.max_flow == MaxFlowAlgorithm::BoykovKolmogorov) {
-    const int n = graph.num_nodes();
+    const int n = g.num_nodes();
     trees_.tree.assign(n, 0);
     trees_.parent_incidence.resize(n);
     trees_.depth.resize(n);
@@ -209,31 +242,31 @@ Segmentation MinCutSegmenter::sample(const DualGraph& graph, Rng& rng) {
     trees_.tree[s] = 1;
     trees_.tree[t] = 2;
     trees_.depth[s] = trees_.depth[t] = 0;
-    add_search_tree(graph, search_s_, dist_s_, dist_t_, capacity_, 1, trees_, decided_, ++stamp_, pending_);
-    add_search_tree(graph, search_t_, dist_t_, dist_s_, capacity_, 2, trees_, decided_, ++stamp_, pending_);
+    add_search_tree(g, search_s_, dist_s_, dist_t_, capacity_, 1, trees_, decided_, ++stamp_, pending_);
+    add_search_tree(g, search_t_, dist_t_, dist_s_, capacity_, 2, trees_, decided_, ++stamp_, pending_);
     trees = &trees_;
   }
   last_flow_ = solver_->solve(capacity_, s, t, source_side_, trees);
 
+  // Results in the input's order; sums in the input's order as well.
+  const char* side = source_side_.data();
   out.labels.assign(graph.num_nodes(), 1);
   double area_source = 0.0;
   for (int u : nodes) {
-    if (source_side_[u]) {
+    if (side[position_[u]]) {
       out.labels[u] = 0;
       area_source += graph.node_area[u];
     }
   }
   out.num_segments = 2;
-  double cut = 0.0;
   std::vector<int> cut_arcs;
-  const char* side = source_side_.data();
   for (int i = 0; i < arc_count; ++i) {
     const int a = arc_list ? arc_list[i] : i;
-    if (side[ends[a][0]] != side[ends[a][1]]) {
-      cut += cut_cost[a];
-      cut_arcs.push_back(a);
-    }
+    if (side[ends[a][0]] != side[ends[a][1]]) cut_arcs.push_back(local_->parent_arc[a]);
   }
+  std::sort(cut_arcs.begin(), cut_arcs.end());
+  double cut = 0.0;
+  for (int a : cut_arcs) cut += graph.cut_cost[a];
   const double area_sink = component_area_[comp] - area_source;
   double j = 0.0;
   if (cut > 0) j = cut / std::max(area_source, 1e-300) + cut / std::max(area_sink, 1e-300);

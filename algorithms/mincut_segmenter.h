@@ -46,7 +46,12 @@ class MinCutSegmenter final : public Segmenter {
   const DualGraph* prepared_ = nullptr;
   std::vector<int> eligible_;                       // nodes whose component has >= 2 nodes
   std::vector<std::vector<int>> component_nodes_;
-  std::vector<std::vector<int>> component_arcs_;    // empty when the graph is connected
+  std::vector<std::vector<int>> component_arcs_;    // input arcs per component; empty when connected
+  std::unique_ptr<InducedSubgraph> local_;          // the graph in surface order (sampled)
+  std::vector<int> position_;                       // input node -> node of local_
+  std::vector<int> local_arc_;                      // input arc -> arc of local_
+  std::vector<std::vector<int>> local_component_arcs_;  // arcs of local_ per input component
+  std::vector<double> noise_;                       // per arc of local_: this sample's noise factor
   std::vector<double> component_area_;
   BoundedSearch search_s_, search_t_;
   std::vector<double> dist_s_, dist_t_, capacity_real_;

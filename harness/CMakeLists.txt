@@ -47,6 +47,16 @@ add_library(randcuts::harness ALIAS randcuts_harness)
 set_target_properties(randcuts_harness PROPERTIES EXPORT_NAME harness
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(randcuts_harness PUBLIC randcuts_library PRIVATE CLI11::CLI11)
+# The command files are compiled in two unity batches: each of them includes
+# CLI11 (header-only in Debian's 2.1), whose inline code otherwise costs every
+# file ~10 s of code generation (~2 min of the sanitizer build on 2 cores).
+set_target_properties(randcuts_harness PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 9)
+get_target_property(_harness_sources randcuts_harness SOURCES)
+foreach(f ${_harness_sources})
+  if(NOT f MATCHES "^cli/")
+    set_source_files_properties(${f} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endif()
+endforeach()
 # The viewer page template (viewer/, bundled by the build when Node.js is there).
 set_source_files_properties(cli/cmd_view.cpp PROPERTIES COMPILE_DEFINITIONS
   "RANDCUTS_VIEWER_TEMPLATE_BUILD=\"${RANDCUTS_VIEWER_TEMPLATE}\";RANDCUTS_VIEWER_TEMPLATE_INSTALLED=\"${RANDCUTS_INSTALL_FULL_DATADIR}/viewer/randcuts-viewer.html\"")

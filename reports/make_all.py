@@ -14,6 +14,7 @@ runs are kept and skipped when the command is repeated. Benchmark steps are
 skipped with a note when the data is not available.
 """
 import argparse
+import json
 import os
 import shutil
 import subprocess
@@ -26,7 +27,9 @@ PY = sys.executable
 
 ELEPHANT = os.path.join(ROOT, "datasets", "meshes", "elephant.off")
 GALLERY = ["samples", "partition_gallery", "convergence", "noise", "tessellation", "pose", "alternatives",
-           "segmentations", "consistent_cuts", "registration", "deformation"]
+           "segmentations", "boundaries", "consistent_cuts", "registration", "deformation"]
+# Fine meshes (15-31K faces, segmented on a 4,000-face decimation) for the boundary figure.
+BOUNDARY_MODELS = (2, 89, 123)
 
 
 class Runner:
@@ -63,6 +66,24 @@ def psb_folder(data):
         if p and os.path.isdir(os.path.join(p, "data", "off")):
             return p
     return ""
+
+
+def segment_counts(psb):
+    """Model id -> the benchmark's target number of segments (nSeg-ByModel.txt, line N = model N)."""
+    with open(os.path.join(psb, "util", "parameters", "nSeg-ByModel.txt")) as f:
+        return {i + 1: int(line) for i, line in enumerate(f) if line.strip()}
+
+
+def human_segmentations(psb, mid):
+    folder = os.path.join(psb, "data", "seg", "Benchmark", str(mid))
+    return sorted((os.path.join(folder, n) for n in os.listdir(folder) if n.endswith(".seg")),
+                  key=lambda p: int(os.path.basename(p).split("_")[1].split(".")[0]))
+
+
+def cut_discrepancy(randcuts, mesh, seg, references):
+    """CD of `seg` against the human segmentations (randcuts compare), or None if it fails."""
+    r = subprocess.run([randcuts, "compare", mesh, seg, *references], capture_output=True, text=True)
+    return json.loads(r.stdout)["cut_discrepancy"] if r.returncode == 0 else None
 
 
 def poses_folder(data):
@@ -224,6 +245,22 @@ def main(argv=None):
             pf = os.path.join(fig, f"psb_{mid}.csv")
             run.rc("partition", mesh, "-o", pf, skip_if=pf)
             gallery_panels += ["--panel", f"{name} ({mid})", mesh, pf]
+    # Boundaries of the default segmentation with K by model, before and after the
+    # band min cut on the input mesh (same seed: the hierarchy is the same).
+    boundary_rows = []
+    if psb:
+        counts = segment_counts(psb)
+        for mid in BOUNDARY_MODELS:
+            mesh = os.path.join(psb, "data", "off", f"{mid}.off")
+            humans = human_segmentations(psb, mid)
+            row = ["--model", mesh, f"human={humans[0]}"]
+            for label, band in (("4K labels mapped back", "0"), ("band min cut", "1")):
+                seg = os.path.join(fig, f"boundaries_{mid}_band{band}.seg")
+                run.rc("segment", mesh, "-k", str(counts[mid]), "--refine-band", band, "-o", seg, "--meta",
+                       seg.replace(".seg", ".json"), "--no-checkpoint", "-q", skip_if=seg)
+                cd = cut_discrepancy(a.randcuts, mesh, seg, humans)
+                row.append(f"{label}" + (f", CD {cd:.3f}" if cd is not None else "") + f"={seg}")
+            boundary_rows += row
 
     # 4. Figures and tables.
     meta = lambda *ps: ["--meta", *[x for x in ps if os.path.exists(x)]]  # noqa: E731
@@ -265,6 +302,10 @@ def main(argv=None):
         if seg_rows:
             run.script("fig_segmentations.py", *seg_rows, "-o", os.path.join(out, "segmentations"),
                        *meta(os.path.join(ev, "eval.json")))
+    if boundary_rows:
+        run.script("fig_boundaries.py", *boundary_rows, "-o", os.path.join(out, "boundaries"),
+                   *meta(*[os.path.join(fig, f"boundaries_{m}_band1.json") for m in BOUNDARY_MODELS]))
+    if psb and os.path.isdir(os.path.join(ev, "seg", "mincut")):
         timings = os.path.join(ev, "timings.csv")
         run.script(os.path.join("tables", "eval_summary.py"), os.path.join(ev, "summary.csv"), "-o",
                    os.path.join(out, "benchmark.md"), "--latex", os.path.join(out, "benchmark.tex"),

@@ -3,12 +3,15 @@
 
 #include "algorithms/errors.h"
 #include "algorithms/mesh_io.h"
+#include "algorithms/random.h"
 #include "datasets/synthetic_shapes.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <numbers>
 
 namespace randcuts {
@@ -174,6 +177,58 @@ TEST(DualGraph, InducedSubgraphKeepsArcGeometry) {
     EXPECT_EQ(sub.parent_node[sub.graph.arc_nodes[a][0]], g.arc_nodes[pa][0]);
   }
   EXPECT_THROW(induced_subgraph(g, {0, 0}), InvalidArgumentError);
+}
+
+// reorder_for_locality: the same graph (every value copied bit for bit, the
+// arcs' end nodes mapped), in an order where arcs join nodes near in memory.
+TEST(DualGraph, ReorderForLocalityIsTheSameGraphInSurfaceOrder) {
+  const DualGraph mesh_order = build_dual_graph(make_dumbbell(40, 16));
+  // A scattered face order, as some mesh pipelines write.
+  std::vector<int> scattered(mesh_order.num_nodes());
+  std::iota(scattered.begin(), scattered.end(), 0);
+  Rng rng(3);
+  for (int i = static_cast<int>(scattered.size()) - 1; i > 0; --i) {
+    std::swap(scattered[i], scattered[uniform_index(rng, static_cast<uint64_t>(i) + 1)]);
+  }
+  const DualGraph g = induced_subgraph(mesh_order, scattered).graph;
+  const InducedSubgraph r = reorder_for_locality(g);
+  const DualGraph& h = r.graph;
+  ASSERT_EQ(h.num_nodes(), g.num_nodes());
+  ASSERT_EQ(h.num_arcs(), g.num_arcs());
+  EXPECT_EQ(h.num_components, g.num_components);
+  EXPECT_EQ(h.total_area, g.total_area);
+  std::vector<int> position(g.num_nodes(), -1), seen_arc(g.num_arcs(), 0);
+  for (int i = 0; i < h.num_nodes(); ++i) {
+    ASSERT_EQ(position[r.parent_node[i]], -1) << "not a permutation";
+    position[r.parent_node[i]] = i;
+    EXPECT_EQ(h.node_area[i], g.node_area[r.parent_node[i]]);
+  }
+  for (int a = 0; a < h.num_arcs(); ++a) {
+    const int pa = r.parent_arc[a];
+    ++seen_arc[pa];
+    const int u = position[g.arc_nodes[pa][0]], v = position[g.arc_nodes[pa][1]];
+    EXPECT_EQ(h.arc_nodes[a], (std::array<int, 2>{std::min(u, v), std::max(u, v)}));
+    EXPECT_EQ(h.cut_cost[a], g.cut_cost[pa]);
+    EXPECT_EQ(h.traversal_cost[a], g.traversal_cost[pa]);
+    EXPECT_EQ(h.arc_vertices[a], g.arc_vertices[pa]);
+    if (a > 0) {
+      EXPECT_LT(h.arc_nodes[a - 1], h.arc_nodes[a]);  // arcs in order of their nodes
+    }
+  }
+  EXPECT_EQ(std::count(seen_arc.begin(), seen_arc.end(), 1), g.num_arcs());
+  for (int u = 0; u < h.num_nodes(); ++u) {  // the CSR is rebuilt for the new order
+    for (int k = h.offsets[u]; k < h.offsets[u + 1]; ++k) {
+      EXPECT_EQ(h.other_node(h.incident_arc[k], u), h.neighbor[k]);
+      EXPECT_EQ(h.incident_traversal_cost[k], h.traversal_cost[h.incident_arc[k]]);
+    }
+  }
+  // Locality: the mean index distance across an arc shrinks by far.
+  auto mean_gap = [](const DualGraph& x) {
+    double sum = 0;
+    for (const auto& e : x.arc_nodes) sum += e[1] - e[0];
+    return sum / x.num_arcs();
+  };
+  EXPECT_LT(mean_gap(h), 0.1 * mean_gap(g)) << mean_gap(h) << " vs " << mean_gap(g);
 }
 
 }  // namespace

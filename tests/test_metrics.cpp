@@ -1,5 +1,6 @@
-// Benchmark metrics: hand-computed cases, and values on real PSB models that
-// the independent implementation tests/python/psb_metrics_reference.py gave.
+// Benchmark metrics: hand-computed cases, values on real PSB models that the
+// independent implementation tests/python/psb_metrics_reference.py gave, and
+// the numbers of the benchmark's own evaluation program (segEval).
 #include "algorithms/metrics.h"
 
 #include "algorithms/errors.h"
@@ -12,6 +13,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace randcuts {
 namespace {
@@ -135,6 +140,55 @@ TEST_F(PsbMetrics, MatchTheIndependentImplementation) {
     EXPECT_NEAR(m.gce_area, c.gcea, tol) << c.id;
     EXPECT_NEAR(m.lce_area, c.lcea, tol) << c.id;
   }
+}
+
+// tests/data/segeval/reference.tsv: the numbers the benchmark's own segEval
+// program printed for pairs of segmentations of benchmark models (see its
+// header). Ours must agree to rounding: 1e-14 is ~50 units in the last place of
+// the largest values; the largest difference seen is 4.2e-15 (the Hamming
+// distance of a segmentation with itself, which segEval gives as -4.2e-15).
+TEST_F(PsbMetrics, AgreeWithTheBenchmarksOwnSegEval) {
+  std::ifstream in(test::data_path("segeval/reference.tsv"));
+  ASSERT_TRUE(in) << "tests/data/segeval/reference.tsv";
+  const std::vector<std::string> columns = {"model", "test_seg", "ref_seg", "GCE", "LCE", "GCEa", "LCEa",
+                                            "HD", "HD_missing", "HD_false_alarm", "CD", "RI"};
+  std::string line;
+  bool header = false;
+  int rows = 0, undefined_cd = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string x; std::getline(fields, x, '\t');) f.push_back(x);
+    ASSERT_EQ(f.size(), columns.size()) << line;
+    if (!header) {
+      EXPECT_EQ(f, columns);
+      header = true;
+      continue;
+    }
+    const std::string folder = psb_ + "/data/seg/Benchmark/" + f[0] + "/";
+    const TriangleMesh mesh = read_mesh(psb_ + "/data/off/" + f[0] + ".off");
+    const MetricMesh mm(mesh);
+    const std::vector<int> test_seg = f[1] == "one_segment" ? std::vector<int>(mesh.num_faces(), 0)
+                                                            : read_seg(folder + f[1], mesh.num_faces());
+    const SegmentationMetrics m = average_against(mm, test_seg, {read_seg(folder + f[2], mesh.num_faces())});
+    const double ours[] = {m.gce, m.lce, m.gce_area, m.lce_area, m.hamming, m.hamming_rm, m.hamming_rf,
+                           m.cut_discrepancy, m.rand_index};
+    for (size_t k = 0; k < 9; ++k) {
+      const std::string& expected = f[3 + k];
+      const std::string what = f[0] + " " + f[1] + " vs " + f[2] + " " + columns[3 + k];
+      if (expected == "NA") {  // segEval wrote no value: undefined
+        EXPECT_TRUE(std::isnan(ours[k])) << what << ": " << ours[k];
+        ++undefined_cd;
+      } else {
+        EXPECT_NEAR(ours[k], std::stod(expected), 1e-14) << what;
+      }
+    }
+    ++rows;
+  }
+  EXPECT_TRUE(header);
+  EXPECT_EQ(rows, 14);
+  EXPECT_EQ(undefined_cd, 1);
 }
 
 TEST_F(PsbMetrics, ReferenceRowsOrderAsTheBenchmarkReports) {

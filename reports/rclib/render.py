@@ -50,7 +50,8 @@ def principal_frame(verts, faces):
 class View:
     """Orthographic camera. frame: 3x3 rows (right, up, toward viewer)."""
 
-    def __init__(self, verts, faces, azimuth=0.0, elevation=0.0, frame=None, up=None):
+    def __init__(self, verts, faces, azimuth=0.0, elevation=0.0, frame=None, up=None, window=None):
+        """window: ((x, y), half) in view coordinates (see to_view) to show instead of the whole mesh."""
         if frame is None:
             if up is not None:
                 upv = np.asarray(up, dtype=float)
@@ -65,13 +66,23 @@ class View:
                 frame, _ = principal_frame(verts, faces)
         self.frame = rotation(azimuth, elevation) @ frame
         self.center = verts.mean(axis=0)
+        self.window = window
+
+    def to_view(self, points):
+        """Points in view coordinates: x right, y up, z toward the viewer."""
+        return (np.asarray(points) - self.center) @ self.frame.T
 
     def project(self, verts, width, height, margin=0.04):
-        p = (verts - self.center) @ self.frame.T
-        lo, hi = p[:, :2].min(axis=0), p[:, :2].max(axis=0)
-        span = max((hi - lo)[0] / width, (hi - lo)[1] / height) / (1 - 2 * margin)
-        span = max(span, 1e-300)
-        mid = (lo + hi) / 2
+        p = self.to_view(verts)
+        if self.window is not None:  # a close-up: the window's square fills the shorter side
+            (cx, cy), half = self.window
+            span = max(2.0 * half / min(width, height), 1e-300)
+            mid = np.array([cx, cy])
+        else:
+            lo, hi = p[:, :2].min(axis=0), p[:, :2].max(axis=0)
+            span = max((hi - lo)[0] / width, (hi - lo)[1] / height) / (1 - 2 * margin)
+            span = max(span, 1e-300)
+            mid = (lo + hi) / 2
         sx = (p[:, 0] - mid[0]) / span + width / 2
         sy = height / 2 - (p[:, 1] - mid[1]) / span
         depth = -p[:, 2]  # smaller = closer to the viewer

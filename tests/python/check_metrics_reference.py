@@ -3,7 +3,10 @@
 (psb_metrics_reference.py) against `randcuts compare`, computed live on
 benchmark models, not pasted numbers. For each model: human segmentation 0
 against two other humans, and a segmentation made by `randcuts segment`
-against three humans. Every metric must agree to 1e-9. Exits 77 (SKIPPED)
+against three humans. Every metric must agree to 1e-9. Then both against
+the benchmark's own segEval program: its printed numbers for 14 pairs of
+segmentations (tests/data/segeval/reference.tsv) must be matched to 1e-13 by
+`randcuts compare` and by the Python implementation. Exits 77 (SKIPPED)
 without the benchmark data.
 """
 import json
@@ -26,6 +29,51 @@ def psb_dir():
 def metrics(program, mesh, seg, refs):
     r = subprocess.run(program + [mesh, seg] + refs, capture_output=True, text=True, check=True)
     return json.loads(r.stdout)
+
+
+SEGEVAL_COLUMNS = {"GCE": "gce", "LCE": "lce", "GCEa": "gce_area", "LCEa": "lce_area", "HD": "hamming",
+                   "HD_missing": "hamming_rm", "HD_false_alarm": "hamming_rf", "CD": "cut_discrepancy",
+                   "RI": "rand_index"}
+
+
+def against_segeval(psb):
+    """Both implementations against segEval's own numbers; returns the failures."""
+    path = os.path.join(HERE, "..", "data", "segeval", "reference.tsv")
+    with open(path) as f:
+        lines = [line.rstrip("\n").split("\t") for line in f if line.strip() and not line.startswith("#")]
+    header, rows = lines[0], [dict(zip(lines[0], r)) for r in lines[1:]]
+    failures, worst = [], {"C++": 0.0, "Python": 0.0}
+    if len(rows) != 14 or set(SEGEVAL_COLUMNS) - set(header):
+        return [f"{path}: expected 14 rows with columns {sorted(SEGEVAL_COLUMNS)}"]
+    with tempfile.TemporaryDirectory() as tmp:
+        for r in rows:
+            mesh = os.path.join(psb, "data", "off", f"{r['model']}.off")
+            folder = os.path.join(psb, "data", "seg", "Benchmark", r["model"])
+            seg = os.path.join(folder, r["test_seg"])
+            if r["test_seg"] == "one_segment":
+                with open(mesh) as m:
+                    m.readline()
+                    faces = int(m.readline().split()[1])
+                seg = os.path.join(tmp, "one_segment.seg")
+                with open(seg, "w") as out:
+                    out.write("0\n" * faces)
+            refs = [os.path.join(folder, r["ref_seg"])]
+            for name, program in (("C++", [CLI, "compare"]),
+                                  ("Python", [sys.executable, os.path.join(HERE, "psb_metrics_reference.py")])):
+                got = metrics(program, mesh, seg, refs)
+                for column, key in SEGEVAL_COLUMNS.items():
+                    what = f"segEval {r['model']} {r['test_seg']} vs {r['ref_seg']} {column}: {name}"
+                    if r[column] == "NA":
+                        if got[key] is not None:
+                            failures.append(f"{what} {got[key]!r}, segEval none")
+                        continue
+                    diff = abs(got[key] - float(r[column]))
+                    worst[name] = max(worst[name], diff)
+                    if diff > 1e-13:
+                        failures.append(f"{what} {got[key]!r}, segEval {r[column]}")
+    print(f"against segEval's own numbers ({len(rows)} pairs x 9 metrics): largest difference "
+          f"C++ {worst['C++']:.3g}, Python {worst['Python']:.3g}")
+    return failures
 
 
 def main():
@@ -57,6 +105,7 @@ def main():
                         failures.append(f"{model} {os.path.basename(seg)} {key}: C++ {x!r} Python {y!r}")
                 print(f"model {model} {os.path.basename(seg)}: 1 - RI {a['rand_index']:.6f}, CD {a['cut_discrepancy']}")
     print(f"largest difference over {len(MODELS) * 2} comparisons x 9 metrics: {worst:.3g}")
+    failures += against_segeval(psb)
     if failures:
         print("\n".join(failures))
         return 1

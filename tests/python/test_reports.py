@@ -12,6 +12,8 @@ import sys
 import tempfile
 import unittest
 
+import numpy as np
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 REPORTS = os.path.join(ROOT, "reports")
 PY = sys.executable
@@ -196,6 +198,30 @@ class ReportScripts(unittest.TestCase):
         base = os.path.join(self.d, "segs")
         self.run_script(os.path.join(REPORTS, "fig_segmentations.py"), "--row", self.mesh, f"ours={self.seg}",
                         f"human={self.seg}", "-o", base)
+        self.check_figure(base)
+
+    def test_boundaries_close_up_follows_the_largest_change(self):
+        sys.path.insert(0, REPORTS)
+        import fig_boundaries
+        from rclib import meshio, render
+        verts, faces = meshio.read_mesh(self.mesh)
+        labels = np.array([i % 3 for i in range(len(faces))])
+        moved = labels.copy()
+        big = [i for i in range(len(faces)) if verts[faces[i]].mean(axis=0)[0] > 4.5]  # the strip x > 4.5
+        moved[big] = (moved[big] + 1) % 3
+        moved[0] = (moved[0] + 1) % 3  # one face far from it
+        view = render.View(verts, faces, up=[0, 1, 0])
+        (cx, cy), half = fig_boundaries.close_up_window(verts, faces, view, labels != moved)
+        centre = view.to_view(verts[faces[big]].mean(axis=1)).mean(axis=0)
+        self.assertLess(np.hypot(cx - centre[0], cy - centre[1]), 0.5)
+        self.assertGreater(half, 0)
+        self.assertIsNone(fig_boundaries.close_up_window(verts, faces, view, labels != labels))
+        other = os.path.join(self.d, "moved.seg")
+        with open(other, "w") as f:
+            f.writelines(f"{x}\n" for x in moved)
+        base = os.path.join(self.d, "boundaries")
+        self.run_script(os.path.join(REPORTS, "fig_boundaries.py"), "--model", self.mesh, f"human={self.seg}",
+                        f"before={self.seg}", f"after={other}", "-o", base)
         self.check_figure(base)
 
     def test_experiment_figures(self):
