@@ -67,10 +67,8 @@ foreach(e ${RANDCUTS_DEFAULT_EXPERIMENTS})
     COMMAND ${CMAKE_COMMAND} -E env RANDCUTS_CLI=$<TARGET_FILE:randcuts>
             ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_default_experiments.py
             ${e} ${PROJECT_BINARY_DIR}/ci-experiments)
-  # COST: without timings from an earlier run (a fresh clone), ctest starts the
-  # costliest tests first, so that the long ones do not end up alone at the end.
   set_tests_properties(experiments.default_size.${e} PROPERTIES TIMEOUT 1500 SKIP_RETURN_CODE 77
-                       FIXTURES_SETUP default_experiments COST 100)
+                       FIXTURES_SETUP default_experiments)
 endforeach()
 add_test(NAME experiments.default_size.stability_table
   COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_default_experiments.py
@@ -91,7 +89,7 @@ add_test(NAME package.installed_plugin_out_of_tree
   COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/package/test_installed_package.py
           --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR} --cmake ${CMAKE_COMMAND}
           --work ${PROJECT_BINARY_DIR}/package-test)
-set_tests_properties(package.installed_plugin_out_of_tree PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 COST 150)
+set_tests_properties(package.installed_plugin_out_of_tree PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 
 # The independent Python implementation of the benchmark metrics against
 # `randcuts compare`, on benchmark models (SKIPPED without the data).
@@ -105,7 +103,7 @@ set_tests_properties(metrics.python_reference_agrees PROPERTIES SKIP_RETURN_CODE
 add_test(NAME slurm.submit
   COMMAND ${CMAKE_COMMAND} -E env RANDCUTS_CLI=$<TARGET_FILE:randcuts>
           ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_submit.py ${PROJECT_BINARY_DIR}/slurm-ci)
-set_tests_properties(slurm.submit PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 COST 150)
+set_tests_properties(slurm.submit PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # libFuzzer targets (tests/fuzz): a clang build of the readers with ASan +
 # UBSan, each target fuzzed for RANDCUTS_FUZZ_SECONDS (CI: 15) after
@@ -115,13 +113,7 @@ add_test(NAME fuzz.all
   COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/build_and_run.py
           --source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz --build ${PROJECT_BINARY_DIR}/fuzz --cmake ${CMAKE_COMMAND}
           --seconds ${RANDCUTS_FUZZ_SECONDS})
-# The clang build (~2 min) runs beside other tests; only the timed fuzzing runs alone.
-add_test(NAME fuzz.build
-  COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/build_and_run.py
-          --source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz --build ${PROJECT_BINARY_DIR}/fuzz --cmake ${CMAKE_COMMAND}
-          --build-only)
-set_tests_properties(fuzz.build PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77 COST 1000)
-set_tests_properties(fuzz.all PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77 RUN_SERIAL ON DEPENDS fuzz.build)
+set_tests_properties(fuzz.all PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
 
 # The reports' mesh readers against the C++ reader, and the lossless PLY outputs.
 add_test(NAME reports.meshio
@@ -135,7 +127,7 @@ add_test(NAME reports.meshio
 add_test(NAME faults.signals
   COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults/fault_matrix.py --cli $<TARGET_FILE:randcuts>
           --work ${PROJECT_BINARY_DIR}/fault-matrix --out ${PROJECT_BINARY_DIR}/fault-matrix/matrix.json)
-set_tests_properties(faults.signals PROPERTIES TIMEOUT 2400 SKIP_RETURN_CODE 77 COST 150)
+set_tests_properties(faults.signals PROPERTIES TIMEOUT 2400 SKIP_RETURN_CODE 77)
 add_test(NAME faults.storage
   COMMAND ${RANDCUTS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults/storage_faults.py --cli $<TARGET_FILE:randcuts>
           --work ${PROJECT_BINARY_DIR}/storage-faults)

@@ -1,8 +1,6 @@
 #!/usr/bin/env python3
 """ctest fuzz.all: configure and build the fuzz targets with clang-14, then
-run_fuzzers.py. Exits 77 (SKIPPED) when clang++-14 or libFuzzer is absent.
---build-only (ctest fuzz.build) stops after the build: CI builds while other
-tests run, and fuzz.all, which runs alone, then finds the targets up to date."""
+run_fuzzers.py. Exits 77 (SKIPPED) when clang++-14 or libFuzzer is absent."""
 import argparse
 import os
 import shutil
@@ -18,7 +16,6 @@ def main():
     ap.add_argument("--build", required=True)
     ap.add_argument("--cmake", default="cmake")
     ap.add_argument("--seconds", type=int, default=45)
-    ap.add_argument("--build-only", action="store_true")
     a = ap.parse_args()
     clang = shutil.which("clang++-14")
     if not clang:
@@ -41,9 +38,6 @@ def main():
     if r.returncode != 0:
         print(r.stdout[-5000:], r.stderr[-3000:])
         return 1
-    if a.build_only:
-        print(f"fuzz targets built in {a.build}")
-        return 0
     return subprocess.run([sys.executable, os.path.join(HERE, "run_fuzzers.py"), a.build, "--seconds",
                            str(a.seconds)]).returncode
 
