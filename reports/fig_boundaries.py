@@ -98,13 +98,9 @@ def mark_window(image, verts, view, window):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--model", nargs="+", action="append", required=True, metavar="ARG", help="MESH LABEL=SEG ...")
-    p.add_argument("-o", "--output", required=True)
-    p.add_argument("--up", default="0,1,0")
-    p.add_argument("--size", default="360x300", help="panel size in pixels, WxH")
-    p.add_argument("--meta", nargs="*", default=[])
+    figures.add_panel_options(p)
     a = p.parse_args(argv)
-    up = [float(x) for x in a.up.split(",")]
-    size = tuple(int(x) for x in a.size.lower().split("x"))
+    up, size = figures.panel_options(a)
     columns = max(len(m) for m in a.model)
     panels, titles = [], []
     for m in a.model:
@@ -130,20 +126,14 @@ def main(argv=None):
         close = render.View(verts, faces, elevation=15.0, up=up, window=window)
         for label, labels in segs:
             panels.append(figures.seg_panel(verts, faces, labels, size=size, up=up) if window is None else
-                          render_close_up(verts, faces, labels, size, close))
+                          figures.seg_panel(verts, faces, labels, size=size, view=close, boundary_strength=0.9,
+                                            line_width=2))
             titles.append(f"{label}" + (" (close-up)" if window is not None else ""))
         for _ in range(columns - len(m)):
             panels.append(panels[-1] * 0 + 1)
             titles.append("")
     figures.grid(panels, titles, columns, a.output, footer=figures.provenance(*a.meta),
                  panel_inches=2.6 * size[0] / 360)
-
-
-def render_close_up(verts, faces, labels, size, view):
-    colors = render.palette(int(labels.max()) + 1)[labels]
-    edges = render.segment_boundaries(faces, labels)
-    return render.render(verts, faces, size[0], size[1], view=view, face_colors=colors, edges=edges,
-                         edge_strength=np.full(len(edges), 0.9), line_width=2)
 
 
 if __name__ == "__main__":

@@ -15,13 +15,9 @@ from rclib import figures, meshio  # noqa: E402
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--row", nargs="+", action="append", required=True, metavar="ARG", help="MESH LABEL=SEG ...")
-    p.add_argument("-o", "--output", required=True)
-    p.add_argument("--up", default="0,1,0")
-    p.add_argument("--size", default="360x300", help="panel size in pixels, WxH")
-    p.add_argument("--meta", nargs="*", default=[])
+    figures.add_panel_options(p)
     a = p.parse_args(argv)
-    up = [float(x) for x in a.up.split(",")]
-    size = tuple(int(x) for x in a.size.lower().split("x"))
+    up, size = figures.panel_options(a)
     columns = max(len(r) - 1 for r in a.row)
     panels, titles = [], []
     for r in a.row:

@@ -34,15 +34,30 @@ def pf_panel(verts, faces, pf_csv, size=(360, 300), azimuth=0.0, elevation=15.0,
     return render.render(verts, faces, size[0], size[1], view=view, edges=edges, edge_strength=strength)
 
 
-def seg_panel(verts, faces, labels, size=(360, 300), azimuth=0.0, elevation=15.0, up=None):
+def seg_panel(verts, faces, labels, size=(360, 300), azimuth=0.0, elevation=15.0, up=None, view=None,
+              boundary_strength=0.85, line_width=1):
+    """Faces in segment colours with dark boundaries; `view` (e.g. a close-up) overrides the angles."""
     labels = np.asarray(labels)
     if len(labels) != len(faces):
         raise ValueError(f"segmentation has {len(labels)} labels for {len(faces)} faces")
     colors = render.palette(int(labels.max()) + 1)[labels]
     edges = render.segment_boundaries(faces, labels)
-    view = render.View(verts, faces, azimuth=azimuth, elevation=elevation, up=up)
+    view = view or render.View(verts, faces, azimuth=azimuth, elevation=elevation, up=up)
     return render.render(verts, faces, size[0], size[1], view=view, face_colors=colors, edges=edges,
-                         edge_strength=np.full(len(edges), 0.85))
+                         edge_strength=np.full(len(edges), boundary_strength), line_width=line_width)
+
+
+def add_panel_options(parser):
+    """-o, --up, --size and --meta, shared by the mesh-panel figure scripts."""
+    parser.add_argument("-o", "--output", required=True)
+    parser.add_argument("--up", default="0,1,0")
+    parser.add_argument("--size", default="360x300", help="panel size in pixels, WxH")
+    parser.add_argument("--meta", nargs="*", default=[])
+
+
+def panel_options(args):
+    """(up vector, (width, height)) from the options add_panel_options added."""
+    return [float(x) for x in args.up.split(",")], tuple(int(x) for x in args.size.lower().split("x"))
 
 
 def grid(panels, titles, columns, out_base, suptitle=None, footer=None, panel_inches=2.6):
