@@ -29,6 +29,18 @@ option(RANDCUTS_BUILD_CLI "Build the randcuts program" ON)
 option(RANDCUTS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RANDCUTS_INSTALL "Generate install rules (program, libraries, headers, CMake package)" ON)
 option(RANDCUTS_BUILD_VIEWER "Bundle the viewer page (viewer/, needs Node.js and npm ci)" ON)
+# OFF: the quick start's core program (scripts/demo.sh): every command of the main
+# job and the randomized-cuts methods, without the baselines, registration,
+# deformation, the §6 experiments and the 2009 study, which are half of the
+# compile time. Those methods and commands then say how to build them.
+option(RANDCUTS_FULL_PROGRAM "Build the baselines, registration, deformation, experiments and study" ON)
+if(NOT RANDCUTS_FULL_PROGRAM)
+  foreach(part TESTS BENCHMARKS PYTHON)
+    if(RANDCUTS_BUILD_${part})
+      message(FATAL_ERROR "RANDCUTS_BUILD_${part} needs RANDCUTS_FULL_PROGRAM=ON (the core program is the quick start's build)")
+    endif()
+  endforeach()
+endif()
 
 include(GNUInstallDirs)
 
@@ -76,7 +88,9 @@ add_custom_target(randcuts_revision
 # librandcuts.so (target randcuts_library, exported as randcuts::randcuts), so
 # the program, plugins and the Python module share one copy of every type.
 add_subdirectory(algorithms)
-add_subdirectory(baselines)
+if(RANDCUTS_FULL_PROGRAM)
+  add_subdirectory(baselines)
+endif()
 add_subdirectory(datasets)
 
 add_library(randcuts_library SHARED)
@@ -85,7 +99,10 @@ set_target_properties(randcuts_library PROPERTIES OUTPUT_NAME randcuts EXPORT_NA
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(randcuts_library
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE randcuts_algorithms randcuts_adapters randcuts_baselines randcuts_datasets ${CMAKE_DL_LIBS})
+  PRIVATE randcuts_algorithms randcuts_adapters randcuts_datasets ${CMAKE_DL_LIBS})
+if(RANDCUTS_FULL_PROGRAM)
+  target_link_libraries(randcuts_library PRIVATE randcuts_baselines)
+endif()
 configure_file(cmake/randcuts.h.in ${PROJECT_BINARY_DIR}/include/randcuts/randcuts.h @ONLY)
 target_include_directories(randcuts_library PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

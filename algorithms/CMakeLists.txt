@@ -33,8 +33,6 @@ add_library(randcuts_algorithms OBJECT
   segmentation/metrics.cpp
   segmentation/pipeline.cpp
   segmentation/segmentation.cpp
-  applications/deformation.cpp
-  applications/registration.cpp
   framework/errors.cpp
   framework/options.cpp
   framework/plugin.cpp
@@ -46,16 +44,26 @@ add_library(randcuts_algorithms OBJECT
   framework/stages.cpp
   framework/version.cpp
 )
+if(RANDCUTS_FULL_PROGRAM)
+  target_sources(randcuts_algorithms PRIVATE applications/deformation.cpp applications/registration.cpp)
+endif()
 add_dependencies(randcuts_algorithms randcuts_revision)
 target_include_directories(randcuts_algorithms PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${RANDCUTS_GENERATED_DIR})
 # Only the resource lookup needs the tree's and the installation's paths.
+# Only the method list knows whether the baselines are built (RANDCUTS_FULL_PROGRAM),
+# so switching it recompiles that one file.
+set_source_files_properties(framework/registry_builtins.cpp PROPERTIES COMPILE_DEFINITIONS
+  "RANDCUTS_WITH_BASELINES=$<BOOL:${RANDCUTS_FULL_PROGRAM}>")
 set_source_files_properties(framework/resources.cpp PROPERTIES COMPILE_DEFINITIONS
   "RANDCUTS_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";RANDCUTS_INSTALL_FULL_DATADIR=\"${RANDCUTS_INSTALL_FULL_DATADIR}\"")
 target_link_libraries(randcuts_algorithms PUBLIC Eigen3::Eigen Boost::headers Threads::Threads nlohmann_json::nlohmann_json)
 
 # Adapters to OpenMesh and meshoptimizer (decimation) and CGAL (closest-point queries, ARAP): the
 # only files that see those libraries (CGAL also adds -frounding-math to its users).
-add_library(randcuts_adapters OBJECT mesh/decimation.cpp mesh/surface_transfer.cpp applications/arap_deformation.cpp)
+add_library(randcuts_adapters OBJECT mesh/decimation.cpp mesh/surface_transfer.cpp)
+if(RANDCUTS_FULL_PROGRAM)
+  target_sources(randcuts_adapters PRIVATE applications/arap_deformation.cpp)
+endif()
 target_link_libraries(randcuts_adapters PUBLIC randcuts_algorithms PRIVATE OpenMeshCore OpenMeshTools CGAL::CGAL meshoptimizer::meshoptimizer)
 
 # Registration's k-d tree: nanoflann (header-only, Debian libnanoflann-dev).

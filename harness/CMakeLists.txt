@@ -12,18 +12,14 @@ add_library(randcuts_harness SHARED
   cli/checkpoint.cpp
   cli/cli_common.cpp
   cli/cmd_compare.cpp
-  cli/cmd_deform.cpp
   cli/cmd_eval.cpp
-  cli/cmd_experiment.cpp
   cli/cmd_field.cpp
   cli/cmd_graph.cpp
   cli/cmd_info.cpp
   cli/cmd_list.cpp
   cli/cmd_partition.cpp
-  cli/cmd_register.cpp
   cli/cmd_run.cpp
   cli/cmd_segment.cpp
-  cli/cmd_study.cpp
   cli/cmd_submit.cpp
   cli/cmd_transform.cpp
   cli/cmd_view.cpp
@@ -32,20 +28,32 @@ add_library(randcuts_harness SHARED
   evaluation/evaluation.cpp
   evaluation/model_result.cpp
   evaluation/reports_bridge.cpp
-  evaluation/study.cpp
-  experiments/common.cpp
-  experiments/convergence.cpp
-  experiments/deformation.cpp
-  experiments/experiments.cpp
-  experiments/intra_class.cpp
-  experiments/noise.cpp
-  experiments/pose.cpp
-  experiments/randomization.cpp
-  experiments/settings.cpp
-  experiments/registration.cpp
-  experiments/tessellation.cpp
-  experiments/timing.cpp
+  experiments/vertex_noise.cpp
 )
+if(RANDCUTS_FULL_PROGRAM)
+  target_sources(randcuts_harness PRIVATE
+    cli/cmd_deform.cpp
+    cli/cmd_experiment.cpp
+    cli/cmd_register.cpp
+    cli/cmd_study.cpp
+    evaluation/study.cpp
+    experiments/common.cpp
+    experiments/convergence.cpp
+    experiments/deformation.cpp
+    experiments/experiments.cpp
+    experiments/intra_class.cpp
+    experiments/noise.cpp
+    experiments/pose.cpp
+    experiments/randomization.cpp
+    experiments/settings.cpp
+    experiments/registration.cpp
+    experiments/tessellation.cpp
+    experiments/timing.cpp
+  )
+else()
+  # The core program (RANDCUTS_FULL_PROGRAM=OFF): these commands say how to build them.
+  target_sources(randcuts_harness PRIVATE cli/cmd_not_built.cpp)
+endif()
 add_library(randcuts::harness ALIAS randcuts_harness)
 set_target_properties(randcuts_harness PROPERTIES EXPORT_NAME harness
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -13,13 +13,14 @@ RANDCUTS_PYTHON="${RANDCUTS_PYTHON:-/usr/bin/python3}"
 RANDCUTS_DEMO_PACKAGES=(
   build-essential cmake pkg-config
   libeigen3-dev libboost-graph-dev libcgal-dev libgmp-dev libmpfr-dev libopenmesh-dev libmeshoptimizer-dev
-  libspectra-dev libcli11-dev nlohmann-json3-dev libnanoflann-dev
+  libcli11-dev nlohmann-json3-dev libnanoflann-dev
   python3 python3-numpy
   nodejs npm
 )
 # Everything else the tests, benchmarks, reports and checks need (scripts/test.sh).
 RANDCUTS_TEST_PACKAGES=(
   git xz-utils
+  libspectra-dev
   libgtest-dev libbenchmark-dev
   python3-matplotlib
   clang-14 libclang-rt-14-dev
@@ -84,20 +85,22 @@ install_viewer_packages() {
 
 # build_project PRESET [demo]: configure and build, with cmake's own progress
 # lines ("[ 42%] Building …"), so a long build never looks hung. `demo` builds
-# only the program and the viewer page (no tests, benchmarks or Python
-# module); a later full build reuses everything it compiled.
+# only the core program (RANDCUTS_FULL_PROGRAM=OFF: no baselines, registration,
+# deformation, experiments or study) and the viewer page, without tests,
+# benchmarks or the Python module; a later full build reuses everything it compiled.
 build_project() {
   local preset="${1:-release}" scope="${2:-all}"
-  local options=(-DRANDCUTS_BUILD_TESTS=ON -DRANDCUTS_BUILD_BENCHMARKS=ON)
+  local options=(-DRANDCUTS_FULL_PROGRAM=ON -DRANDCUTS_BUILD_TESTS=ON -DRANDCUTS_BUILD_BENCHMARKS=ON)
   local targets=()
   if [ "$scope" = demo ]; then
-    options=(-DRANDCUTS_BUILD_TESTS=OFF -DRANDCUTS_BUILD_BENCHMARKS=OFF -DRANDCUTS_BUILD_PYTHON=OFF)
+    options=(-DRANDCUTS_FULL_PROGRAM=OFF -DRANDCUTS_BUILD_TESTS=OFF -DRANDCUTS_BUILD_BENCHMARKS=OFF
+             -DRANDCUTS_BUILD_PYTHON=OFF)
     targets=(--target randcuts randcuts_viewer)
   else
     # Python is on when its packages are there (CMakeLists.txt decides).
     options+=(-URANDCUTS_BUILD_PYTHON)
   fi
-  if [ "$preset" = asan ]; then options=(-DRANDCUTS_BUILD_TESTS=ON); fi
+  if [ "$preset" = asan ]; then options=(-DRANDCUTS_FULL_PROGRAM=ON -DRANDCUTS_BUILD_TESTS=ON); fi
   log "configuring ($preset${2:+, $2})"
   cmake --preset "$preset" -S "$RANDCUTS_ROOT" "${options[@]}" >/dev/null
   log "building ($preset${2:+, $2}) with $(nproc) jobs"

@@ -156,6 +156,11 @@ add_test(NAME demo.stl
           RANDCUTS_CLI=$<TARGET_FILE:randcuts> RANDCUTS_EXPECT_VIEW=${_expect_view}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_stl.sh ${PROJECT_BINARY_DIR}/ci-demo-stl)
 set_tests_properties(demo.stl PROPERTIES TIMEOUT 300)
+# The quick start's core program (RANDCUTS_FULL_PROGRAM=OFF) built on its own and checked.
+add_test(NAME demo.core_program
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_core_program.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/ci-core-program
+          $<TARGET_FILE:randcuts>)
+set_tests_properties(demo.core_program PROPERTIES TIMEOUT 1800)
 # The viewer in headless Chromium (playwright-core); screenshots in build/viewer-test/.
 if(RANDCUTS_VIEWER_ENABLED)
   add_test(NAME viewer.browser

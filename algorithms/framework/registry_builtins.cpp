@@ -6,9 +6,37 @@
 
 namespace randcuts {
 
+#ifndef RANDCUTS_WITH_BASELINES
+#define RANDCUTS_WITH_BASELINES 1
+#endif
+
 #define RANDCUTS_METHOD(function) MethodInfo function();
+#if RANDCUTS_WITH_BASELINES
+#define RANDCUTS_BASELINE(function, name) MethodInfo function();
+#else
+#define RANDCUTS_BASELINE(function, name)
+#endif
 #include "algorithms/framework/method_list.h"
+#undef RANDCUTS_BASELINE
 #undef RANDCUTS_METHOD
+
+namespace {
+// A baseline the core program (RANDCUTS_FULL_PROGRAM=OFF) does not build: listed,
+// and every use says how to get it.
+[[maybe_unused]] MethodInfo unbuilt_baseline(const std::string& name) {
+  const std::string why = "method '" + name +
+                          "' is a baseline, which the quick start's core program does not build; "
+                          "scripts/test.sh (or cmake -DRANDCUTS_FULL_PROGRAM=ON) builds it";
+  MethodInfo m;
+  m.name = name;
+  m.description = "(not in this build: the core program; scripts/test.sh builds it)";
+  m.validate = [why](const OptionValues&, const Registry&) { throw InvalidArgumentError(why); };
+  m.segment = [why](const MeshContext&, int, const OptionValues&) -> std::vector<int> {
+    throw InvalidArgumentError(why);
+  };
+  return m;
+}
+}  // namespace
 
 // The mixture builds its members from the registry it is used from, so
 // plugin methods can be members.
@@ -44,7 +72,13 @@ MethodInfo mixture_method() {
 
 void register_builtin_methods(Registry& r) {
 #define RANDCUTS_METHOD(function) r.add(function());
+#if RANDCUTS_WITH_BASELINES
+#define RANDCUTS_BASELINE(function, name) r.add(function());
+#else
+#define RANDCUTS_BASELINE(function, name) r.add(unbuilt_baseline(name));
+#endif
 #include "algorithms/framework/method_list.h"
+#undef RANDCUTS_BASELINE
 #undef RANDCUTS_METHOD
 }
 

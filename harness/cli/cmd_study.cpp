@@ -3,6 +3,7 @@
 // tables and a viewer page with every method side by side
 // (harness/evaluation/study.h).
 #include "algorithms/framework/errors.h"
+#include "algorithms/sampling/parallel.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/cli_state.h"

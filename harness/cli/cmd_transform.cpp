@@ -9,7 +9,7 @@
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/stage_progress.h"
-#include "harness/experiments/common.h"
+#include "harness/experiments/vertex_noise.h"
 
 #include <iostream>
 #include <limits>

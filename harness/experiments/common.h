@@ -5,6 +5,7 @@
 #include "algorithms/graph/dual_graph.h"
 #include "algorithms/sampling/partition_function.h"
 #include "harness/experiments/experiment_types.h"
+#include "harness/experiments/vertex_noise.h"
 
 #include <map>
 #include <memory>
@@ -63,11 +64,6 @@ Json file_record(const std::string& path);
 // K for segmenting a mesh: the benchmark's count by model for a PSB mesh,
 // else `fallback`.
 int segments_for(const ExperimentOptions& o, const std::string& path, int fallback = 6);
-
-// Vertices moved along a uniformly random direction by N(0, sigma_edges * mean_edge)
-// (noise experiment; same connectivity).
-TriangleMesh add_vertex_noise(const TriangleMesh& mesh, double sigma_edges, double mean_edge, uint64_t seed);
-double mean_edge_length(const DualGraph& g);
 
 // Pose files (*.obj) of one animal of the pose sets, sorted by name.
 std::vector<std::string> pose_files(const std::string& poses_dir, const std::string& animal);
