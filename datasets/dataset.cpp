@@ -54,6 +54,16 @@ bool model_name_less(const std::string& a, const std::string& b) {
   return a < b;
 }
 
+DatasetModel psb_dataset_model(const PsbModel& p) {
+  DatasetModel m;
+  m.name = std::to_string(p.id);
+  m.seed_key = static_cast<uint64_t>(p.id);
+  m.category = p.category;
+  m.mesh_path = p.mesh_path;
+  m.ground_truths = p.human_segmentations;
+  return m;
+}
+
 Dataset psb_to_dataset(const PsbDataset& psb) {
   Dataset ds;
   ds.root = psb.root;
@@ -65,12 +75,7 @@ Dataset psb_to_dataset(const PsbDataset& psb) {
   }
   const auto by_model = psb.segment_counts.find("by-model");
   for (const PsbModel& p : psb.models) {
-    DatasetModel m;
-    m.name = std::to_string(p.id);
-    m.seed_key = static_cast<uint64_t>(p.id);
-    m.category = p.category;
-    m.mesh_path = p.mesh_path;
-    m.ground_truths = p.human_segmentations;
+    DatasetModel m = psb_dataset_model(p);
     if (by_model != psb.segment_counts.end()) {
       const auto k = by_model->second.find(p.id);
       if (k != by_model->second.end()) m.segments = k->second;

@@ -55,6 +55,8 @@ Dataset load_dataset(const std::string& path, const std::string& format = "auto"
 
 // The PSB folder as a Dataset (names = ids, categories of the benchmark).
 Dataset psb_as_dataset(const std::string& root);
+// One benchmark model as a data-set model: name = id, seed key = id, its human segmentations.
+DatasetModel psb_dataset_model(const PsbModel& model);
 Dataset psb_to_dataset(const PsbDataset& psb);
 
 // FNV-1a 64 of the name, or its value when all digits (see seed_key).

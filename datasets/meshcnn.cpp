@@ -2,6 +2,7 @@
 
 #include "algorithms/framework/errors.h"
 #include "algorithms/io/files.h"
+#include "datasets/psb.h"
 
 #include <algorithm>
 #include <charconv>
@@ -75,28 +76,7 @@ std::vector<int> read_edge_labels(const std::string& path, int num_edges) {
 }
 
 std::vector<int> parse_edge_labels(std::string_view text, const std::string& path, int num_edges) {
-  std::vector<int> labels;
-  labels.reserve(std::max(num_edges, 0));
-  size_t i = 0;
-  int line = 1;
-  while (i < text.size()) {
-    size_t j = text.find('\n', i);
-    if (j == std::string_view::npos) j = text.size();
-    std::string_view s = text.substr(i, j - i);
-    while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    if (!s.empty()) {
-      int v = 0;
-      const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (ec != std::errc() || p != s.data() + s.size() || v < 0) {
-        throw FormatError(path + ":" + std::to_string(line) + ": expected a non-negative integer edge label, found '" +
-                          excerpt(s) + "'");
-      }
-      labels.push_back(v);
-    }
-    i = j + 1;
-    ++line;
-  }
+  const std::vector<int> labels = parse_label_lines(text, path, "integer edge label", std::max(num_edges, 0));
   if (static_cast<int>(labels.size()) != num_edges) {
     throw FormatError(path + ": has " + with_commas(static_cast<long long>(labels.size())) +
                       " edge labels but the mesh has " + with_commas(num_edges) +

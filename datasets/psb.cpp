@@ -109,9 +109,10 @@ PsbDataset load_psb(const std::string& root_arg) {
 
 std::vector<int> read_seg(const std::string& path, int num_faces) { return parse_seg(read_file(path), path, num_faces); }
 
-std::vector<int> parse_seg(std::string_view text, const std::string& path, int num_faces) {
+std::vector<int> parse_label_lines(std::string_view text, const std::string& path, const std::string& what,
+                                   size_t expected) {
   std::vector<int> labels;
-  if (num_faces > 0) labels.reserve(num_faces);
+  labels.reserve(expected);
   size_t i = 0;
   long long line = 1;
   while (i < text.size()) {
@@ -124,7 +125,7 @@ std::vector<int> parse_seg(std::string_view text, const std::string& path, int n
       int v = 0;
       const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
       if (ec != std::errc() || p != s.data() + s.size() || v < 0) {
-        throw FormatError(path + ":" + std::to_string(line) + ": expected a non-negative segment label, found '" +
+        throw FormatError(path + ":" + std::to_string(line) + ": expected a non-negative " + what + ", found '" +
                           excerpt(s) + "'");
       }
       labels.push_back(v);
@@ -132,6 +133,11 @@ std::vector<int> parse_seg(std::string_view text, const std::string& path, int n
     i = j + 1;
     ++line;
   }
+  return labels;
+}
+
+std::vector<int> parse_seg(std::string_view text, const std::string& path, int num_faces) {
+  std::vector<int> labels = parse_label_lines(text, path, "segment label", std::max(num_faces, 0));
   if (num_faces >= 0 && labels.size() != static_cast<size_t>(num_faces)) {
     throw FormatError(path + ": has " + with_commas(static_cast<long long>(labels.size())) +
                       " labels but the mesh has " + with_commas(num_faces) + " faces");

@@ -45,6 +45,11 @@ std::vector<int> read_seg(const std::string& path, int num_faces = -1);
 // The same on file content; `path` names it in messages.
 std::vector<int> parse_seg(std::string_view text, const std::string& path, int num_faces = -1);
 void write_seg(const std::string& path, const std::vector<int>& labels);
+// One non-negative integer per non-blank line (surrounding blanks and a CR
+// ignored), as .seg and MeshCNN's .eseg files hold them; a bad line throws
+// FormatError "path:line: expected a non-negative WHAT, found '…'".
+std::vector<int> parse_label_lines(std::string_view text, const std::string& path, const std::string& what,
+                                   size_t expected_count = 0);
 
 // The folder $<variable> names, else $RANDCUTS_DATA_DIR/<sub>; "" if neither exists.
 std::string data_dir_from_environment(const char* variable, const char* sub);

@@ -3,6 +3,7 @@
 // tables and a viewer page with every method side by side
 // (harness/evaluation/study.h).
 #include "algorithms/framework/errors.h"
+#include "algorithms/framework/options.h"
 #include "algorithms/sampling/parallel.h"
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
@@ -12,7 +13,6 @@
 
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 namespace randcuts {
 
@@ -66,9 +66,8 @@ void add_study_command(CLI::App& app, Registry& registry) {
     o.merge = a->merge;
     o.command_line = command_line();
     s.plan = a->plan;
-    std::stringstream labels(a->methods);
-    for (std::string l; std::getline(labels, l, ',');) {
-      if (!l.empty()) s.labels.push_back(l);
+    for (std::string& l : split_list(a->methods)) {
+      if (!l.empty()) s.labels.push_back(std::move(l));
     }
     s.report = !a->no_report;
     // Problems with the plan come before any work.

@@ -39,13 +39,7 @@ LoadedModel load_model(const Dataset& dataset, const DatasetModel& model, const 
 LoadedModel load_model(const PsbModel& model) {
   Dataset ds;
   ds.format = "psb";
-  DatasetModel m;
-  m.name = std::to_string(model.id);
-  m.seed_key = static_cast<uint64_t>(model.id);
-  m.category = model.category;
-  m.mesh_path = model.mesh_path;
-  m.ground_truths = model.human_segmentations;
-  return load_model(ds, m);
+  return load_model(ds, psb_dataset_model(model));
 }
 
 double mean_reference_segments(const LoadedModel& m) {
