@@ -44,24 +44,34 @@ def _reduce(values, how):
 
 # ----------------------------------------------------------------- eval
 
-def eval_rows(work, env, dir, rows, category="all", timings=True, extra=None):
-    """rows: {key: method label in summary.csv}. Per row the overall metrics,
-    the mean segment counts, models scored and (timings) mean seconds per model."""
-    d = _path(env, dir)
+def _eval_folder(d, category, timings):
     with open(os.path.join(d, "summary.csv")) as f:
-        summary = [r for r in csv.DictReader(f) if r["category"] == category]
-    by_method = {r["method"]: r for r in summary}
+        summary = {r["method"]: r for r in csv.DictReader(f) if r["category"] == category}
     secs = {}
     tpath = os.path.join(d, "timings.csv")
     if timings and os.path.exists(tpath):
         with open(tpath) as f:
             for r in csv.DictReader(f):
                 secs.setdefault(r["method"], []).append(float(r["seconds"]))
+    return summary, secs
+
+
+def eval_rows(work, env, dir, rows, category="all", timings=True, extra=None):
+    """rows: {key: method label in DIR/summary.csv}, or {key: {"dir": OTHER,
+    "method": label}} for a row of another eval folder (e.g. another protocol).
+    Per row the overall metrics, the mean segment counts, models scored and
+    (timings) mean seconds per model."""
+    d = _path(env, dir)
+    folders = {}
     out = {}
-    for key, method in rows.items():
+    for key, spec in rows.items():
+        rd, method = (_path(env, spec["dir"]), spec["method"]) if isinstance(spec, dict) else (d, spec)
+        if rd not in folders:
+            folders[rd] = _eval_folder(rd, category, timings)
+        by_method, secs = folders[rd]
         r = by_method.get(method)
         if r is None:
-            raise KeyError(f"{d}/summary.csv has no row {method!r} (has {sorted(by_method)})")
+            raise KeyError(f"{rd}/summary.csv has no row {method!r} (has {sorted(by_method)})")
         v = {k: _num(r.get(col)) for k, col in EVAL_METRICS.items()}
         v["models"] = _num(r.get("models"))
         v["segments"] = _num(r.get("mean_segments"))
