@@ -288,3 +288,35 @@ def experiment_summary(work, env, csv_path, values=None):
     if values:
         out.update(_experiment_values(all_rows, values))
     return out
+
+
+def auto_k_transfer(work, env, file):
+    """reports/auto_k.py's transfer JSON as rows: the shipped split-cost rule
+    and each rule fitted on each collection, with every target collection's
+    count error (TARGET_ce), 1 - RI (TARGET_ri) and mean K (TARGET_k)."""
+    with open(_path(env, file)) as f:
+        j = json.load(f)
+    names = list(j["collections"])
+    slug = {"constant K": "constant", "cost-growth (current)": "cost-growth", "threshold log_delta <=": "split-cost"}
+
+    def cells(by_target):
+        row = {}
+        for t, s in by_target.items():
+            row[f"{t}_ce"], row[f"{t}_ri"], row[f"{t}_k"] = s["count_error"], s["rand_index"], s["k"]
+        return row
+
+    rows = {"shipped": cells(j["rules"]["shipped"])}
+    for rule, pairs in j["rules"].items():
+        if rule == "shipped":
+            continue
+        for source in names:
+            by_target = {t: pairs[f"{source} -> {t}"] for t in names}
+            row = cells(by_target)
+            row["params"] = pairs[f"{source} -> {names[0]}"]["params"]
+            rows[f"{slug.get(rule, rule)}:{source}"] = row
+    return {"rows": rows, "models": j["collections"]}
+
+
+def pictures(work, env, pictures):
+    """The SHA-256 of each picture (deterministic renders only)."""
+    return {"pictures_sha256": {os.path.basename(p): _sha256(_path(env, p)) for p in pictures}}
