@@ -318,5 +318,7 @@ def auto_k_transfer(work, env, file):
 
 
 def pictures(work, env, pictures):
-    """The SHA-256 of each picture (deterministic renders only)."""
-    return {"pictures_sha256": {os.path.basename(p): _sha256(_path(env, p)) for p in pictures}}
+    """The SHA-256 of each picture (deterministic renders only), in full and,
+    under its name without extension, its first 12 digits (for the README)."""
+    digests = {os.path.basename(p): _sha256(_path(env, p)) for p in pictures}
+    return {"pictures_sha256": digests, "pictures": {os.path.splitext(n)[0]: d[:12] for n, d in digests.items()}}
