@@ -99,6 +99,39 @@ class Staleness(unittest.TestCase):
             self.assertIn("uncommitted", ledger.stale_problems(dirty, cwd=d)[0])
 
 
+class Extractors(unittest.TestCase):
+    def test_eval_rows_reads_rows_of_a_second_folder(self):
+        import extractors
+        with tempfile.TemporaryDirectory() as d:
+            for sub, ri in (("a", "0.25"), ("b", "0.5")):
+                os.makedirs(os.path.join(d, sub))
+                with open(os.path.join(d, sub, "summary.csv"), "w") as f:
+                    f.write("method,category,models,rand_index,mean_segments\n")
+                    f.write(f"mincut,all,3,{ri},4\nmincut,chairs,3,0.9,4\n")
+            out = extractors.eval_rows(d, {"OUT": d}, "$OUT/a",
+                                       {"here": "mincut", "there": {"dir": "$OUT/b", "method": "mincut"}})
+            self.assertEqual(out["rows"]["here"]["ri"], 0.25)
+            self.assertEqual(out["rows"]["there"]["ri"], 0.5)
+            self.assertEqual(out["rows"]["there"]["segments"], 4)
+            with self.assertRaises(KeyError):
+                extractors.eval_rows(d, {"OUT": d}, "$OUT/a", {"x": {"dir": "$OUT/b", "method": "sdf"}})
+
+    def test_auto_k_transfer_rows(self):
+        import extractors
+        cell = lambda ce, ri: {"count_error": ce, "rand_index": ri, "k": 5.0, "params": "p"}
+        j = {"collections": {"psb": 190, "aliens": 158},
+             "rules": {"shipped": {"psb": cell(1.7, 0.115), "aliens": cell(5.1, 0.069)},
+                       "threshold log_delta <=": {"psb -> psb": cell(1.6, 0.11), "psb -> aliens": cell(5.0, 0.07),
+                                                  "aliens -> psb": cell(3.0, 0.2), "aliens -> aliens": cell(1.0, 0.06)}}}
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "t.json"), "w") as f:
+                json.dump(j, f)
+            rows = extractors.auto_k_transfer(d, {"OUT": d}, "$OUT/t.json")["rows"]
+        self.assertEqual(rows["shipped"]["aliens_ce"], 5.1)
+        self.assertEqual(rows["split-cost:aliens"]["psb_ri"], 0.2)
+        self.assertEqual(rows["split-cost:psb"]["aliens_ri"], 0.07)
+
+
 class TheRealLedger(unittest.TestCase):
     """README.md against docs/results/: every marker's text, every seal, every
     entry's staleness (needs the git history: SKIPPED in a tree without it)."""

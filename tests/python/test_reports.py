@@ -200,6 +200,18 @@ class ReportScripts(unittest.TestCase):
                         f"human={self.seg}", "-o", base)
         self.check_figure(base)
 
+    def test_dataset_figure_colours_follow_the_ground_truth(self):
+        sys.path.insert(0, REPORTS)
+        import fig_datasets
+        truth = np.array([0, 0, 1, 1, 2, 2, 2])
+        # 7 covers truth 2 (and one face of 1), 5 covers truth 0, 9 one face of 1.
+        labels = np.array([5, 5, 9, 7, 7, 7, 7])
+        self.assertEqual(fig_datasets.matched_to(truth, labels).tolist(), [0, 0, 1, 2, 2, 2, 2])
+        # Two segments inside one part: the larger keeps its colour, the other gets a new one.
+        self.assertEqual(fig_datasets.matched_to(np.zeros(4, int), np.array([1, 1, 1, 2])).tolist(), [0, 0, 0, 1])
+        self.assertEqual(fig_datasets.short("abc"), "abc")
+        self.assertEqual(fig_datasets.short("x" * 30, 10), "…" + "x" * 9)
+
     def test_boundaries_close_up_follows_the_largest_change(self):
         sys.path.insert(0, REPORTS)
         import fig_boundaries
