@@ -47,6 +47,18 @@ def _reduce(values, how):
 def _eval_folder(d, category, timings):
     with open(os.path.join(d, "summary.csv")) as f:
         summary = {r["method"]: r for r in csv.DictReader(f) if r["category"] == category}
+    # Count error per row: mean |segments - the ground truth's mean segment count| over its models.
+    errors = {}
+    per_mesh = os.path.join(d, "per_mesh.csv")
+    if os.path.exists(per_mesh):
+        with open(per_mesh) as f:
+            for r in csv.DictReader(f):
+                if category not in ("all", r.get("category")) or not r.get("human_mean_segments"):
+                    continue
+                errors.setdefault(r["method"], []).append(abs(float(r["segments"]) - float(r["human_mean_segments"])))
+    for method, row in summary.items():
+        if errors.get(method):
+            row["count_error"] = statistics.fmean(errors[method])
     secs = {}
     tpath = os.path.join(d, "timings.csv")
     if timings and os.path.exists(tpath):
@@ -77,6 +89,8 @@ def eval_rows(work, env, dir, rows, category="all", timings=True, extra=None):
         v["segments"] = _num(r.get("mean_segments"))
         v["target_segments"] = _num(r.get("mean_target_segments"))
         v["human_segments"] = _num(r.get("mean_human_segments"))
+        if "count_error" in r:
+            v["count_error"] = r["count_error"]
         for col in (extra or []):
             v[col] = _num(r.get(col))
         if method in secs:
