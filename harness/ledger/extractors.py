@@ -336,3 +336,20 @@ def pictures(work, env, pictures):
     under its name without extension, its first 12 digits (for the README)."""
     digests = {os.path.basename(p): _sha256(_path(env, p)) for p in pictures}
     return {"pictures_sha256": digests, "pictures": {os.path.splitext(n)[0]: d[:12] for n, d in digests.items()}}
+
+
+def auto_k_cv(work, env, file, rules):
+    """reports/auto_k.py's JSON (one collection): per rule {key: rule name},
+    the cross-validated metrics (keys as eval_rows), count error, mean K and
+    the parameters fitted on every model."""
+    with open(_path(env, file)) as f:
+        fits = json.load(f)
+    rows = {}
+    for key, name in rules.items():
+        if name not in fits:
+            raise KeyError(f"{file} has no rule {name!r} (has {sorted(fits)})")
+        cv = fits[name]["cv"]
+        row = {k: cv[col] for k, col in EVAL_METRICS.items() if col in cv}
+        row.update(count_error=cv["count_error"], k=cv["k"], params=fits[name]["params_all"])
+        rows[key] = row
+    return {"rows": rows}
