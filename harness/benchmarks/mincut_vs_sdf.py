@@ -11,6 +11,10 @@ ratio (the issue's target: <= 0.25 on every model), and the median CPU times
 idle 2-core machine the wall ratio is about half the CPU ratio.
 
   RANDCUTS_DATA_DIR=/work/data harness/benchmarks/mincut_vs_sdf.py [--repetitions 5] [--json out.json]
+      [--summary ratios.json]
+
+--summary writes the medians and ratios per model and back end (the results
+ledger's entry maxflow-vs-sdf reads it).
 """
 import argparse
 import csv
@@ -42,6 +46,7 @@ def main():
                    help="MaxFlowAlgorithm values, comma-separated (0 boykov-kolmogorov, 4 hpf, 5 eibfs)")
     p.add_argument("--json", help="also keep Google Benchmark's JSON output here")
     p.add_argument("--from-json", help="summarize an earlier --json output instead of running")
+    p.add_argument("--summary", help="write the medians and ratios (JSON) here")
     args = p.parse_args()
     data_dir = os.environ.get("RANDCUTS_DATA_DIR")
     if not data_dir:
@@ -79,6 +84,8 @@ def main():
     print("model  faces  sdf_ms  " + "  ".join(f"{BACK_ENDS[b]}_ms ratio" for b in back_ends) + "   | CPU ms: sdf  " +
           "  ".join(f"{BACK_ENDS[b]} ratio" for b in back_ends))
     worst = {b: 0.0 for b in back_ends}
+    summary = {"load_before": " ".join(load_before), "load_after": " ".join(load_after),
+               "repetitions": args.repetitions, "models": {}, "largest_ratio": {}}
     for model in models:
         if (model, "sdf") not in runs:
             print(f"{model}: no result (data missing?)")
@@ -86,17 +93,25 @@ def main():
         sdf = statistics.median(t for t, _ in runs[(model, "sdf")])
         sdf_cpu = statistics.median(c for _, c in runs[(model, "sdf")])
         cells, cpu_cells = [], []
+        row = {"model": str(model), "faces": faces[model], "sdf_wall_ms": sdf, "sdf_cpu_ms": sdf_cpu}
         for b in back_ends:
             t = statistics.median(t for t, _ in runs[(model, BACK_ENDS[b])])
             c = statistics.median(c for _, c in runs[(model, BACK_ENDS[b])])
+            name = BACK_ENDS[b].replace("-", "_")
+            row.update({f"{name}_wall_ms": t, f"{name}_cpu_ms": c, f"{name}_wall_ratio": t / sdf,
+                        f"{name}_cpu_ratio": c / sdf_cpu})
             worst[b] = max(worst[b], t / sdf)
             cells.append(f"{t:9.1f} {t / sdf:5.3f}")
             cpu_cells.append(f"{c:7.1f} {c / sdf_cpu:5.3f}")
         print(f"{model:5d}  {faces[model]:5d}  {sdf:7.1f}  " + "  ".join(cells) + f"   | {sdf_cpu:7.1f}  " +
               "  ".join(cpu_cells))
+        summary["models"][str(model)] = row
     for b in back_ends:
         verdict = "met" if worst[b] <= 0.25 else "NOT met"
         print(f"# {BACK_ENDS[b]}: largest ratio {worst[b]:.3f} (target <= 0.25: {verdict})")
+        summary["largest_ratio"][BACK_ENDS[b].replace("-", "_")] = worst[b]
+    if args.summary:
+        write_text(args.summary, json.dumps(summary, indent=1) + "\n")
 
 
 if __name__ == "__main__":

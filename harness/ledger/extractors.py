@@ -340,7 +340,8 @@ def pictures(work, env, pictures):
 
 def auto_k_cv(work, env, file, rules):
     """reports/auto_k.py's JSON (one collection): per rule {key: rule name},
-    the cross-validated metrics (keys as eval_rows), count error, mean K and
+    the cross-validated metrics (keys as eval_rows), count error, mean K
+    ("segments") and
     the parameters fitted on every model."""
     with open(_path(env, file)) as f:
         fits = json.load(f)
@@ -350,6 +351,19 @@ def auto_k_cv(work, env, file, rules):
             raise KeyError(f"{file} has no rule {name!r} (has {sorted(fits)})")
         cv = fits[name]["cv"]
         row = {k: cv[col] for k, col in EVAL_METRICS.items() if col in cv}
-        row.update(count_error=cv["count_error"], k=cv["k"], params=fits[name]["params_all"])
+        # "segments" as eval_rows calls the mean K, so one table shows both kinds of rows.
+        row.update(count_error=cv["count_error"], segments=cv["k"], params=fits[name]["params_all"])
         rows[key] = row
+    return {"rows": rows}
+
+
+def json_lines(work, env, files, drop=()):
+    """files: {key: path} of files whose first line is one JSON object (e.g.
+    randcuts_multires_agreement's output): {"rows": {key: that object}},
+    without the fields in `drop` (e.g. wall-clock ratios that no tolerance
+    key marks as timings)."""
+    rows = {}
+    for key, path in files.items():
+        with open(_path(env, path)) as f:
+            rows[key] = {k: v for k, v in json.loads(f.readline()).items() if k not in drop}
     return {"rows": rows}
