@@ -172,6 +172,8 @@ def render_table(name, entries, key):
         for c in cols:
             if c.get("key") == "label":
                 text = row.get("label", row["key"])
+            elif c.get("key") in row.get("omit", []):  # a value defined otherwise than the column's
+                text = "—"
             else:
                 v = data.get(c["key"]) if isinstance(data, dict) else None
                 text = format_value(v, row.get("formats", {}).get(c["key"], c.get("format")))
