@@ -340,8 +340,7 @@ def pictures(work, env, pictures):
 
 def auto_k_cv(work, env, file, rules):
     """reports/auto_k.py's JSON (one collection): per rule {key: rule name},
-    the cross-validated metrics (keys as eval_rows), count error, mean K
-    ("segments") and
+    the cross-validated metrics (keys as eval_rows), count error, mean K and
     the parameters fitted on every model."""
     with open(_path(env, file)) as f:
         fits = json.load(f)
@@ -351,8 +350,7 @@ def auto_k_cv(work, env, file, rules):
             raise KeyError(f"{file} has no rule {name!r} (has {sorted(fits)})")
         cv = fits[name]["cv"]
         row = {k: cv[col] for k, col in EVAL_METRICS.items() if col in cv}
-        # "segments" as eval_rows calls the mean K, so one table shows both kinds of rows.
-        row.update(count_error=cv["count_error"], segments=cv["k"], params=fits[name]["params_all"])
+        row.update(count_error=cv["count_error"], k=cv["k"], params=fits[name]["params_all"])
         rows[key] = row
     return {"rows": rows}
 

@@ -174,8 +174,8 @@ def render_table(name, entries, key):
                 text = row.get("label", row["key"])
             elif c.get("key") in row.get("omit", []):  # a value defined otherwise than the column's
                 text = "—"
-            else:
-                v = data.get(c["key"]) if isinstance(data, dict) else None
+            else:  # "keys": {column key: this row's key} where the row names a value otherwise
+                v = data.get(row.get("keys", {}).get(c["key"], c["key"])) if isinstance(data, dict) else None
                 text = format_value(v, row.get("formats", {}).get(c["key"], c.get("format")))
             if c.get("key") in row.get("bold", []):
                 text = f"**{text}**"
