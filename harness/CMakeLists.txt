@@ -23,6 +23,7 @@ add_library(randcuts_harness SHARED
   cli/cmd_submit.cpp
   cli/cmd_transform.cpp
   cli/cmd_view.cpp
+  cli/view_display.cpp
   cli/stage_progress.cpp
   evaluation/benchmark_run.cpp
   evaluation/evaluation.cpp

@@ -1,5 +1,7 @@
 // The randcuts binary end to end: help, one-line errors, outputs, interruption.
 #include "algorithms/io/mesh_io.h"
+#include "algorithms/io/outputs.h"
+#include "datasets/psb.h"
 #include "datasets/synthetic_shapes.h"
 #include "algorithms/framework/provenance.h"
 #include "harness/cli/view_page.h"
@@ -7,12 +9,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -299,6 +303,98 @@ TEST(Cli, ViewPagesOfEveryResultFolder) {
   EXPECT_NE(r.err.find(dir + "/bad/s.seg"), std::string::npos) << r.err;
   r = run_cli("view '" + dir + "/nothing-here'");
   EXPECT_EQ(r.err, "randcuts: error: " + dir + "/nothing-here: no such file or folder\n");
+}
+
+// A typed array of a viewer page ({"dtype", "length", "base64"}, little-endian).
+template <typename T>
+std::vector<T> page_array(const Json& a) {
+  static const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::vector<unsigned char> bytes;
+  uint32_t acc = 0;
+  int bits = 0;
+  for (char c : a["base64"].get<std::string>()) {
+    if (c == '=') break;
+    acc = (acc << 6) | static_cast<uint32_t>(alphabet.find(c));
+    bits += 6;
+    if (bits >= 8) bits -= 8, bytes.push_back(static_cast<unsigned char>((acc >> bits) & 0xff));
+  }
+  std::vector<T> out(a["length"].get<size_t>());
+  EXPECT_EQ(bytes.size(), out.size() * sizeof(T));
+  std::memcpy(out.data(), bytes.data(), std::min(bytes.size(), out.size() * sizeof(T)));
+  return out;
+}
+
+TEST(Cli, ViewOfALargeMeshDrawsADecimationWithTheResultsCarriedOver) {
+  if (!viewer_built()) GTEST_SKIP() << "the viewer page was not built (no Node.js / npm ci)";
+  const std::string dir = test::temp_dir("cli-view-display");
+  const std::string mesh = std::string(RANDCUTS_SOURCE_DIR) + "/datasets/meshes/elephant.off";
+  const TriangleMesh input = read_mesh(mesh);
+  auto r = run_cli("run '" + mesh + "' -k 5 -n 60 -q --display-faces 1500 --out '" + dir + "/run'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json d = page_data(dir + "/run/view.html");
+  ASSERT_TRUE(d["mesh"]["display"].is_object());
+  const int faces = d["mesh"]["faces"].get<int>();
+  EXPECT_LE(faces, 1500);
+  EXPECT_GT(faces, 1000);
+  EXPECT_EQ(d["mesh"]["display"]["input_faces"].get<int>(), input.num_faces());
+  EXPECT_GT(d["mesh"]["display"]["carried_length_share"].get<double>(), 0.999) << "every input edge is drawn somewhere";
+  const std::vector<float> positions = page_array<float>(d["mesh"]["positions"]);
+  const std::vector<uint32_t> indices = page_array<uint32_t>(d["mesh"]["indices"]);
+  ASSERT_EQ(indices.size(), 3u * faces);
+  const uint32_t vertices = static_cast<uint32_t>(positions.size() / 3);
+  EXPECT_TRUE(std::all_of(indices.begin(), indices.end(), [&](uint32_t v) { return v < vertices; }));
+  const Json& p = d["panels"][0];
+  // The partition function: on display edges, its largest value kept.
+  const std::vector<uint32_t> pf_edges = page_array<uint32_t>(p["partition"]["edges"]);
+  EXPECT_TRUE(std::all_of(pf_edges.begin(), pf_edges.end(), [&](uint32_t v) { return v < vertices; }));
+  const DualGraph graph = build_dual_graph(input);
+  const std::vector<double> pf = read_partition_csv(dir + "/run/partition.csv", graph);
+  EXPECT_DOUBLE_EQ(p["partition"]["max"].get<double>(), *std::max_element(pf.begin(), pf.end()));
+  EXPECT_LT(p["partition"]["nonzero_edges"].get<int>(), std::count_if(pf.begin(), pf.end(), [](double v) { return v > 0; }));
+  // Cuts: display edges, none lost.
+  ASSERT_EQ(p["cuts"].size(), 10u);
+  for (const Json& c : p["cuts"]) {
+    const std::vector<uint32_t> e = page_array<uint32_t>(c["edges"]);
+    EXPECT_GT(e.size(), 0u);
+    EXPECT_TRUE(std::all_of(e.begin(), e.end(), [&](uint32_t v) { return v < vertices; }));
+  }
+  // The segmentation: one label per display face, the same segments, and the
+  // input's labels again on (almost) all of the area when each input face
+  // reads the label of the display face closest to its centroid.
+  const std::vector<int32_t> shown = page_array<int32_t>(p["segmentation"]["labels"]);
+  ASSERT_EQ(shown.size(), static_cast<size_t>(faces));
+  EXPECT_EQ(std::set<int32_t>(shown.begin(), shown.end()).size(), 5u);
+  const std::vector<int> labels = read_seg(dir + "/run/segmentation.seg", input.num_faces());
+  std::vector<Vec3> centroids(faces);
+  for (int f = 0; f < faces; ++f) {
+    Vec3 c = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = indices[3 * f + k];
+      c += Vec3(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]) / 3.0;
+    }
+    centroids[f] = c;
+  }
+  double agree = 0, total = 0;
+  for (int f = 0; f < input.num_faces(); ++f) {
+    const Vec3 c = face_centroid(input, f);
+    int best = 0;
+    for (int g = 1; g < faces; ++g) {
+      if ((centroids[g] - c).squaredNorm() < (centroids[best] - c).squaredNorm()) best = g;
+    }
+    const double area = face_area(input, f);
+    total += area;
+    if (shown[best] == labels[f]) agree += area;
+  }
+  EXPECT_GT(agree / total, 0.95);
+  // --display-faces 0: the full mesh; a mesh below the limit is drawn as it is.
+  ASSERT_EQ(run_cli("view '" + dir + "/run' --display-faces 0 -o '" + dir + "/full.html'").exit_code, 0);
+  EXPECT_TRUE(page_data(dir + "/full.html")["mesh"]["display"].is_null());
+  EXPECT_EQ(page_data(dir + "/full.html")["mesh"]["faces"].get<int>(), input.num_faces());
+  ASSERT_EQ(run_cli("view '" + dir + "/run' -o '" + dir + "/default.html'").exit_code, 0);
+  EXPECT_TRUE(page_data(dir + "/default.html")["mesh"]["display"].is_null()) << "5,558 faces < 200,000";
+  r = run_cli("view '" + dir + "/run' --display-faces 3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--display-faces: must be 0 or at least 4"), std::string::npos) << r.err;
 }
 
 TEST(Cli, InterruptSavesFinishedSamples) {

@@ -107,6 +107,24 @@ def row_from_meta(meta_path, faces_label, command, process_peak_bytes=None):
     return row
 
 
+def viewer_fps(page):
+    """Load time and frames per second while orbiting, in headless Chromium (viewer/test/fps.mjs)."""
+    before = load()
+    r = subprocess.run(["node", os.path.join(ROOT, "viewer", "test", "fps.mjs"), page, "--seconds", "5"],
+                       cwd=os.path.join(ROOT, "viewer"), check=True, capture_output=True, text=True)
+    fps = json.loads(r.stdout)
+    with open(page) as f:
+        text = f.read()
+    opening = '<script id="randcuts-data" type="application/json">'
+    start = text.index(opening) + len(opening)
+    mesh = json.loads(text[start:text.index("</script>", start)])["mesh"]
+    return {"page_mb": os.path.getsize(page) / 1e6, "ready_seconds": fps["ready_seconds"],
+            "faces_drawn": mesh["faces"], "display": mesh.get("display"),
+            "fps": {k: v["fps"] for k, v in fps["fps"].items()},
+            "cpu_ms_per_frame": {k: v["cpu_ms_per_frame"] for k, v in fps["fps"].items()},
+            "errors": len(fps["errors"]), "renderer": fps["renderer"], "load_before": before, "load_after": load()}
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--work", required=True)
@@ -147,16 +165,11 @@ def main():
                 print(f"{row['mesh']} {label}: {row['total_seconds']:.1f} s, {row['over_read_graph']:.1f}x read+graph, "
                       f"{row['peak_mib']:,.0f} MiB", flush=True)
         if a.viewer and 1000000 in sizes:
-            page = os.path.join(a.work, "1M", "run", "view.html")
-            before = load()
-            r = subprocess.run(["node", os.path.join(ROOT, "viewer", "test", "fps.mjs"), page, "--seconds", "5"],
-                               cwd=os.path.join(ROOT, "viewer"), check=True, capture_output=True, text=True)
-            fps = json.loads(r.stdout)
-            out["viewer"] = {"page_mb": os.path.getsize(page) / 1e6, "ready_seconds": fps["ready_seconds"],
-                             "fps": {k: v["fps"] for k, v in fps["fps"].items()},
-                             "cpu_ms_per_frame": {k: v["cpu_ms_per_frame"] for k, v in fps["fps"].items()},
-                             "errors": len(fps["errors"]), "renderer": fps["renderer"],
-                             "load_before": before, "load_after": load()}
+            # The page `run` wrote (a decimated display by default) and the full-mesh page.
+            run_dir = os.path.join(a.work, "1M", "run")
+            full_page = os.path.join(a.work, "1M", "view-full.html")
+            run([a.randcuts, "view", run_dir, "--display-faces", "0", "-q", "-o", full_page], log)
+            out["viewer"] = {"display": viewer_fps(os.path.join(run_dir, "view.html")), "full": viewer_fps(full_page)}
     if a.json:
         write_text(a.json, json.dumps(out, indent=1) + "\n")
 

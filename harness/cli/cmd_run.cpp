@@ -28,6 +28,7 @@ void add_run_command(CLI::App& app, Registry& registry) {
     SegmentationArgs segmentation;
     bool quiet = false;
     bool no_view = false;
+    int display_faces = kDefaultDisplayFaces;
     bool no_checkpoint = false;
     MultiResolutionArgs multires;
   };
@@ -45,6 +46,7 @@ void add_run_command(CLI::App& app, Registry& registry) {
   add_quiet_option(*cmd, a->quiet);
   add_checkpoint_option(*cmd, a->no_checkpoint);
   cmd->add_flag("--no-view", a->no_view, "do not write view.html (the interactive viewer page)");
+  add_display_faces_option(*cmd, a->display_faces);
   cmd->callback([a, &registry] {
     const auto t0 = Clock::now();
     const OptionValues values = a->method.resolve(registry);
@@ -152,6 +154,7 @@ void add_run_command(CLI::App& app, Registry& registry) {
         ViewOptions view;
         view.results = dir;
         view.mesh = m.path;
+        view.display_faces = a->display_faces;
         write_file_atomic(dir + "/view.html", view_page(gather_view_data(view, registry)));
         outputs.emplace_back("viewer page", dir + "/view.html");
       }

@@ -13,6 +13,7 @@
 #include "harness/cli/cli.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/stage_progress.h"
+#include "harness/cli/view_display.h"
 #include "harness/cli/view_page.h"
 #include "harness/evaluation/evaluation.h"
 
@@ -177,9 +178,10 @@ struct ViewMesh {
   std::string path, sha256;
   TriangleMesh mesh;
   DualGraph graph;
+  std::optional<ViewDisplay> display;  // the page draws this decimation (see view_display.h)
 };
 
-ViewMesh load_view_mesh(const std::string& path, const std::string& expected_sha256) {
+ViewMesh load_view_mesh(const std::string& path, const std::string& expected_sha256, int display_faces) {
   ViewMesh m;
   m.path = path;
   const std::string buffer = read_file(path);
@@ -190,40 +192,60 @@ ViewMesh load_view_mesh(const std::string& path, const std::string& expected_sha
   }
   m.mesh = read_mesh_from_buffer(buffer, format_from_extension(path), path);
   m.graph = build_dual_graph(m.mesh);
+  if (display_faces > 0 && m.mesh.num_faces() > display_faces) m.display = make_view_display(m.mesh, m.graph, display_faces);
   return m;
 }
 
+// The mesh the page draws and its dual graph: the display decimation, or the input.
+const TriangleMesh& drawn_mesh(const ViewMesh& m) { return m.display ? m.display->mesh : m.mesh; }
+const DualGraph& drawn_graph(const ViewMesh& m) { return m.display ? m.display->graph : m.graph; }
+
 Json mesh_data(const ViewMesh& m) {
+  const TriangleMesh& mesh = drawn_mesh(m);
   std::vector<float> positions;
-  positions.reserve(m.mesh.vertices.size() * 3);
-  for (const auto& v : m.mesh.vertices) {
+  positions.reserve(mesh.vertices.size() * 3);
+  for (const auto& v : mesh.vertices) {
     for (int k = 0; k < 3; ++k) positions.push_back(static_cast<float>(v[k]));
   }
   std::vector<uint32_t> indices;
-  indices.reserve(m.mesh.faces.size() * 3);
-  for (const auto& f : m.mesh.faces) {
+  indices.reserve(mesh.faces.size() * 3);
+  for (const auto& f : mesh.faces) {
     for (int k = 0; k < 3; ++k) indices.push_back(static_cast<uint32_t>(f[k]));
+  }
+  Json display = nullptr;
+  if (m.display) {
+    display = {{"faces", mesh.num_faces()},
+               {"vertices", mesh.num_vertices()},
+               {"input_faces", m.mesh.num_faces()},
+               {"input_vertices", m.mesh.num_vertices()},
+               {"input_interior_edges", m.graph.num_arcs()},
+               {"decimator", m.display->decimator},
+               {"carried_length_share", m.display->carried_length_share},
+               {"seconds", m.display->seconds}};
   }
   return {{"path", m.path},
           {"name", fs::path(m.path).filename().string()},
           {"sha256", m.sha256},
-          {"vertices", m.mesh.num_vertices()},
-          {"faces", m.mesh.num_faces()},
-          {"interior_edges", m.graph.num_arcs()},
+          {"vertices", mesh.num_vertices()},
+          {"faces", mesh.num_faces()},
+          {"interior_edges", drawn_graph(m).num_arcs()},
+          {"display", display},
           {"positions", typed_array(positions, "float32")},
           {"indices", typed_array(indices, "uint32")}};
 }
 
 // Edges with a non-zero value (the others are never drawn).
 Json partition_data(const ViewMesh& m, const std::string& csv) {
-  const std::vector<double> values = read_partition_csv(csv, m.graph);
+  std::vector<double> values = read_partition_csv(csv, m.graph);
+  if (m.display) values = carry_arc_values(*m.display, values);
+  const DualGraph& graph = drawn_graph(m);
   std::vector<uint32_t> edges;
   std::vector<float> shown;
   double max_value = 0;
-  for (int a = 0; a < m.graph.num_arcs(); ++a) {
+  for (int a = 0; a < graph.num_arcs(); ++a) {
     if (!(values[a] > 0)) continue;
-    edges.push_back(static_cast<uint32_t>(m.graph.arc_vertices[a][0]));
-    edges.push_back(static_cast<uint32_t>(m.graph.arc_vertices[a][1]));
+    edges.push_back(static_cast<uint32_t>(graph.arc_vertices[a][0]));
+    edges.push_back(static_cast<uint32_t>(graph.arc_vertices[a][1]));
     shown.push_back(static_cast<float>(values[a]));
     max_value = std::max(max_value, values[a]);
   }
@@ -231,13 +253,34 @@ Json partition_data(const ViewMesh& m, const std::string& csv) {
           {"edges", typed_array(edges, "uint32")},
           {"values", typed_array(shown, "float32")},
           {"nonzero_edges", shown.size()},
-          {"interior_edges", m.graph.num_arcs()},
+          {"interior_edges", graph.num_arcs()},
           {"max", max_value}};
 }
+
+// Input arc of each input edge (v0 < v1), for carrying cuts given as vertex pairs.
+class ArcOfEdge {
+ public:
+  explicit ArcOfEdge(const DualGraph& g) {
+    keys_.reserve(g.num_arcs());
+    for (int a = 0; a < g.num_arcs(); ++a) keys_.emplace_back(key(g.arc_vertices[a][0], g.arc_vertices[a][1]), a);
+    std::sort(keys_.begin(), keys_.end());
+  }
+  int operator()(long long v0, long long v1) const {  // -1: not an interior edge
+    const uint64_t k = key(std::min(v0, v1), std::max(v0, v1));
+    const auto it = std::lower_bound(keys_.begin(), keys_.end(), std::make_pair(k, -1));
+    return it != keys_.end() && it->first == k ? it->second : -1;
+  }
+
+ private:
+  static uint64_t key(long long a, long long b) { return (static_cast<uint64_t>(a) << 32) | static_cast<uint64_t>(b); }
+  std::vector<std::pair<uint64_t, int>> keys_;
+};
 
 Json cuts_data(const ViewMesh& m, const std::string& path, const Json& doc) {
   Json list = Json::array();
   const int nv = m.mesh.num_vertices();
+  std::optional<ArcOfEdge> arc_of_edge;
+  if (m.display) arc_of_edge.emplace(m.graph);
   for (const Json& c : doc["cuts"]) {
     std::vector<uint32_t> edges;
     if (c.contains("edges")) {
@@ -253,6 +296,18 @@ Json cuts_data(const ViewMesh& m, const std::string& path, const Json& doc) {
         }
       }
     }
+    if (m.display) {  // carried over: the display edges the cut's input edges map to
+      std::vector<int> arcs;
+      for (size_t i = 0; i + 1 < edges.size(); i += 2) {
+        const int a = (*arc_of_edge)(edges[i], edges[i + 1]);
+        if (a >= 0) arcs.push_back(a);
+      }
+      edges.clear();
+      for (int b : carry_arcs(*m.display, arcs)) {
+        edges.push_back(static_cast<uint32_t>(m.display->graph.arc_vertices[b][0]));
+        edges.push_back(static_cast<uint32_t>(m.display->graph.arc_vertices[b][1]));
+      }
+    }
     Json item = c;
     item.erase("edges");
     item["edges"] = typed_array(edges, "uint32");
@@ -261,9 +316,10 @@ Json cuts_data(const ViewMesh& m, const std::string& path, const Json& doc) {
   return list;
 }
 
-Json segmentation_data(const std::vector<int>& labels, const std::string& source) {
+Json segmentation_data(const ViewMesh& m, const std::vector<int>& labels, const std::string& source) {
   std::set<int> distinct(labels.begin(), labels.end());
-  std::vector<int32_t> l(labels.begin(), labels.end());
+  const std::vector<int> drawn = m.display ? carry_face_labels(*m.display, m.mesh, m.graph, labels) : labels;
+  std::vector<int32_t> l(drawn.begin(), drawn.end());
   return {{"source", source}, {"segments", distinct.size()}, {"labels", typed_array(l, "int32")}};
 }
 
@@ -303,7 +359,7 @@ Json result_panel(const ResultFiles& r, const ViewMesh& m, const std::string& so
   if (!r.cuts_path.empty()) p["cuts"] = cuts_data(m, r.cuts_path, r.cuts_doc);
   if (!r.segs.empty()) {
     labels_out.push_back(read_seg(r.segs.front(), m.mesh.num_faces()));
-    p["segmentation"] = segmentation_data(labels_out.back(), r.segs.front());
+    p["segmentation"] = segmentation_data(m, labels_out.back(), r.segs.front());
   } else {
     labels_out.emplace_back();
   }
@@ -430,7 +486,7 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
       }
       mesh_path = model->mesh_path;
     }
-    mesh.emplace(load_view_mesh(mesh_path, ""));
+    mesh.emplace(load_view_mesh(mesh_path, "", o.display_faces));
     if (title.empty()) {
       title = (psb ? std::string("PSB") : e.dataset->name) + " model " + e.model +
               (model && model->category != e.dataset->name ? " (" + model->category + ")" : "");
@@ -453,7 +509,7 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
                                  to_string(e.ground_truth.protocol) + ")",
                        "human", file);
         labels.push_back(psb ? read_seg(file, mesh->mesh.num_faces()) : read_ground_truth(file, mesh->mesh, e.ground_truth));
-        p["segmentation"] = segmentation_data(labels.back(), file);
+        p["segmentation"] = segmentation_data(*mesh, labels.back(), file);
         if (result) {
           Json m = eval_metrics(*result);
           m["against"] = "the other " + std::string(psb ? "human segmentations" : "ground truths") +
@@ -470,7 +526,7 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
       }
       Json p = panel(row, "eval", seg.string());
       labels.push_back(read_seg(seg.string(), mesh->mesh.num_faces()));
-      p["segmentation"] = segmentation_data(labels.back(), seg.string());
+      p["segmentation"] = segmentation_data(*mesh, labels.back(), seg.string());
       if (result) p["metrics"] = eval_metrics(*result);
       Json meta = Json::object();
       meta["eval.json"] = e.meta;
@@ -484,7 +540,7 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
       const std::string& file = model->ground_truths.front();
       Json p = panel("Ground truth (" + to_string(e.ground_truth.protocol) + ")", "human", file);
       labels.push_back(read_ground_truth(file, mesh->mesh, e.ground_truth));
-      p["segmentation"] = segmentation_data(labels.back(), file);
+      p["segmentation"] = segmentation_data(*mesh, labels.back(), file);
       panels.push_back(p);
     }
     const bool any_method = std::any_of(panels.begin(), panels.end(), [](const Json& p) { return p["kind"] == "eval"; });
@@ -500,7 +556,7 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
     } else if (in) {
       sha = in->sha256;
     }
-    mesh.emplace(load_view_mesh(mesh_path, sha));
+    mesh.emplace(load_view_mesh(mesh_path, sha, o.display_faces));
     if (main.partition_csvs.empty() && main.cuts_path.empty() && main.segs.empty()) {
       throw IoError(o.results + ": no result files (partition CSV, cuts JSON or .seg)");
     }
@@ -508,7 +564,7 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
     for (size_t i = 1; i < main.segs.size(); ++i) {  // further .seg files beside the main one
       Json p = panel(fs::path(main.segs[i]).filename().string(), "segmentation", main.segs[i]);
       labels.push_back(read_seg(main.segs[i], mesh->mesh.num_faces()));
-      p["segmentation"] = segmentation_data(labels.back(), main.segs[i]);
+      p["segmentation"] = segmentation_data(*mesh, labels.back(), main.segs[i]);
       panels.push_back(p);
     }
     if (!o.compare.empty()) {
@@ -525,7 +581,7 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
   for (const std::string& s : o.segs) {
     Json p = panel(fs::path(s).filename().string(), "segmentation", s);
     labels.push_back(read_seg(s, mesh->mesh.num_faces()));
-    p["segmentation"] = segmentation_data(labels.back(), s);
+    p["segmentation"] = segmentation_data(*mesh, labels.back(), s);
     panels.push_back(p);
   }
   // Each further panel's segmentation against the first panel's, when both exist
@@ -551,6 +607,20 @@ Json gather_view_data(const ViewOptions& o, const Registry& registry) {
   return data;
 }
 
+void add_display_faces_option(CLI::App& command, int& display_faces) {
+  command
+      .add_option("--display-faces", display_faces,
+                  "the page draws a decimation of a mesh with more faces than this, with the partition function, "
+                  "cuts and segmentations carried over (0 = always the full mesh)")
+      ->capture_default_str()
+      ->check([](const std::string& s) {
+        char* end = nullptr;
+        const long long v = std::strtoll(s.c_str(), &end, 10);
+        return end != s.c_str() && *end == '\0' && (v == 0 || v >= 4) ? std::string()
+                                                                      : std::string("must be 0 or at least 4");
+      });
+}
+
 void add_view_command(CLI::App& app, Registry& registry) {
   struct Args {
     ViewOptions view;
@@ -570,6 +640,7 @@ void add_view_command(CLI::App& app, Registry& registry) {
   cmd->add_option("--model", a->view.model, "eval folder: the model's name or id (default: the first evaluated)");
   cmd->add_option("--methods", a->methods, "eval folder: the rows to show, comma-separated (default: all, then Human)");
   cmd->add_option("--title", a->view.title, "page title (default: the mesh's file name)");
+  add_display_faces_option(*cmd, a->view.display_faces);
   cmd->add_flag("--json", a->json, "print the page's data (JSON) on stdout instead of writing the page");
   add_quiet_option(*cmd, a->quiet);
   cmd->callback([a, &registry] {

@@ -10,9 +10,17 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace randcuts {
 
 class Registry;
+
+// Above this many faces the page draws a decimation of the mesh (view_display.h):
+// 200,000 faces is about a 6.5 MB page that software WebGL still orbits.
+constexpr int kDefaultDisplayFaces = 200000;
 
 struct ViewOptions {
   std::string results;               // a result folder (run, partition, cuts, segment, eval) or one file of it
@@ -22,7 +30,11 @@ struct ViewOptions {
   std::string model;                 // eval folder: the model's name ("" = the first evaluated)
   std::vector<std::string> methods;  // eval folder: the rows to show (default: every method, then Human)
   std::string title;
+  int display_faces = kDefaultDisplayFaces;  // the page draws a decimation above this; 0 = always the input mesh
 };
+
+// `--display-faces N` of `view` and `run` (0 = the full mesh, else >= 4).
+void add_display_faces_option(CLI::App& command, int& display_faces);
 
 // Gathers the page's data. Throws IoError / FormatError naming the file.
 Json gather_view_data(const ViewOptions& options, const Registry& registry);

@@ -598,7 +598,11 @@ function fillTables() {
 function fillStatic() {
   document.title = `${data.title} — randcuts viewer`;
   $('title').textContent = data.title;
-  $('meshinfo').textContent = `${mesh.faces.toLocaleString()} faces · ${mesh.vertices.toLocaleString()} vertices · ${mesh.name}`;
+  // A large mesh is drawn as a decimation; the results were computed on the full mesh.
+  $('meshinfo').textContent = mesh.display
+    ? `${mesh.display.input_faces.toLocaleString()} faces, shown as a ${mesh.faces.toLocaleString()}-face decimation ` +
+      `(partition function, cuts and segments carried over) · ${mesh.name}`
+    : `${mesh.faces.toLocaleString()} faces · ${mesh.vertices.toLocaleString()} vertices · ${mesh.name}`;
   for (const id of ['main-panel', 'compare-panel']) {
     const sel = $(id);
     sel.innerHTML = data.panels.map((p, i) => `<option value="${i}">${escapeHtml(p.name)}</option>`).join('');
