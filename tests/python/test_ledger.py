@@ -131,6 +131,30 @@ class Extractors(unittest.TestCase):
         self.assertEqual(rows["split-cost:aliens"]["psb_ri"], 0.2)
         self.assertEqual(rows["split-cost:psb"]["aliens_ri"], 0.07)
 
+    def test_auto_k_cv_rows(self):
+        import extractors
+        cv = {"count_error": 1.7, "k": 6.7, "cut_discrepancy": 0.257, "rand_index": 0.115, "gce": 0.079}
+        fits = {"threshold log_delta <=": {"params_all": "tau=4.34", "cv": cv}}
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "f.json"), "w") as f:
+                json.dump(fits, f)
+            rows = extractors.auto_k_cv(d, {"OUT": d}, "$OUT/f.json", {"split-cost": "threshold log_delta <="})["rows"]
+            self.assertEqual(rows["split-cost"]["ri"], 0.115)
+            self.assertEqual(rows["split-cost"]["cd"], 0.257)
+            self.assertEqual(rows["split-cost"]["segments"], 6.7)  # the column eval_rows rows use for K
+            self.assertEqual(rows["split-cost"]["params"], "tau=4.34")
+            self.assertNotIn("hd", rows["split-cost"])  # not in the file: not invented
+            with self.assertRaises(KeyError):
+                extractors.auto_k_cv(d, {"OUT": d}, "$OUT/f.json", {"x": "constant K"})
+
+    def test_json_lines_first_object_without_dropped_fields(self):
+        import extractors
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "a.jsonl"), "w") as f:
+                f.write(json.dumps({"correlation": 0.95, "exact_ratio": 3.1}) + "\n" + json.dumps({"x": 1}) + "\n")
+            rows = extractors.json_lines(d, {"OUT": d}, {"a": "$OUT/a.jsonl"}, drop=["exact_ratio"])["rows"]
+        self.assertEqual(rows, {"a": {"correlation": 0.95}})
+
 
 class TheRealLedger(unittest.TestCase):
     """README.md against docs/results/: every marker's text, every seal, every
