@@ -660,8 +660,12 @@ void add_view_command(CLI::App& app, Registry& registry) {
     progress.done();
     int cuts = 0;
     for (const Json& p : data["panels"]) cuts += static_cast<int>(p["cuts"].size());
-    std::cerr << "view: " << data["panels"].size() << " panel(s), " << with_commas(data["mesh"]["faces"].get<int>())
-              << " faces, " << cuts << " cuts\n";
+    const Json& display = data["mesh"]["display"];
+    std::cerr << "view: " << data["panels"].size() << " panel(s), "
+              << (display.is_object() ? with_commas(display["input_faces"].get<int>()) + " faces drawn as a " +
+                                            with_commas(data["mesh"]["faces"].get<int>()) + "-face decimation"
+                                      : with_commas(data["mesh"]["faces"].get<int>()) + " faces")
+              << ", " << cuts << " cuts\n";
     print_outputs({{"viewer page", out}});
   });
 }
