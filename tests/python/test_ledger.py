@@ -41,6 +41,16 @@ class Markers(unittest.TestCase):
         self.assertEqual(ledger.readme_problems(self.rendered, self.entries), [])
         self.assertEqual(ledger.render_readme(self.rendered, self.entries), self.rendered)
 
+    def test_a_row_can_name_its_value_otherwise_or_omit_it(self):
+        e = copy.deepcopy(self.entries["demo"])
+        e["render"]["tables"]["main"]["rows"] = [{"key": "a", "label": "a", "keys": {"ri": "other"}},
+                                                 {"key": "b", "label": "b", "omit": ["ri"]}]
+        e["result"] = ledger.seal({"revision": "abc", "date": "2026-12-17T00:00:00Z",
+                                   "values": {"rows": {"a": {"ri": 0.5, "other": 0.25}, "b": {"ri": 0.2}}}})
+        rendered = ledger.render_readme("<!-- ledger demo:main -->\n<!-- /ledger -->\n", {"demo": e})
+        self.assertIn("| a | 0.250 |", rendered)
+        self.assertIn("| b | — |", rendered)
+
     def test_a_number_edited_in_the_readme_fails(self):
         edited = self.rendered.replace("3:38", "3:30")
         problems = ledger.readme_problems(edited, self.entries)
@@ -141,7 +151,7 @@ class Extractors(unittest.TestCase):
             rows = extractors.auto_k_cv(d, {"OUT": d}, "$OUT/f.json", {"split-cost": "threshold log_delta <="})["rows"]
             self.assertEqual(rows["split-cost"]["ri"], 0.115)
             self.assertEqual(rows["split-cost"]["cd"], 0.257)
-            self.assertEqual(rows["split-cost"]["segments"], 6.7)  # the column eval_rows rows use for K
+            self.assertEqual(rows["split-cost"]["k"], 6.7)
             self.assertEqual(rows["split-cost"]["params"], "tau=4.34")
             self.assertNotIn("hd", rows["split-cost"])  # not in the file: not invented
             with self.assertRaises(KeyError):
