@@ -327,7 +327,7 @@ std::vector<T> page_array(const Json& a) {
 TEST(Cli, ViewOfALargeMeshDrawsADecimationWithTheResultsCarriedOver) {
   if (!viewer_built()) GTEST_SKIP() << "the viewer page was not built (no Node.js / npm ci)";
   const std::string dir = test::temp_dir("cli-view-display");
-  const std::string mesh = std::string(RANDCUTS_SOURCE_DIR) + "/datasets/meshes/elephant.off";
+  const std::string mesh = test::source_path("datasets/meshes/elephant.off");
   const TriangleMesh input = read_mesh(mesh);
   auto r = run_cli("run '" + mesh + "' -k 5 -n 60 -q --display-faces 1500 --out '" + dir + "/run'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
