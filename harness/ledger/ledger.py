@@ -136,7 +136,9 @@ def caption(names, entries):
     for n in names:
         e = entries[n]
         r = e.get("result") or {}
-        parts.append(f"`{n}` ({e.get('profile', 'default')} size, revision {(r.get('revision') or '?')[:10]}, "
+        profile = e.get("profile", "default")
+        kind = "manual entry" if profile == "manual" else f"{profile} size"
+        parts.append(f"`{n}` ({kind}, revision {(r.get('revision') or '?')[:10]}, "
                      f"{(r.get('date') or '?')[:10]})")
     full = any(entries[n].get("profile") == "full" for n in names)
     return (f"<sub>Ledger: {', '.join(parts)}; regenerate: "
