@@ -110,7 +110,13 @@ def eval_rows(work, env, dir, rows, category="all", timings=True, extra=None):
 # ----------------------------------------------------------------- experiments
 
 def _matches(row, where):
+    """Every column as wanted: a value, a list of values, or, for a key written
+    "!column", anything but that value."""
     for col, want in (where or {}).items():
+        if col.startswith("!"):
+            if _matches(row, {col[1:]: want}):
+                return False
+            continue
         got = row.get(col, "")
         if isinstance(want, list):
             if got not in [str(w) for w in want]:
@@ -150,6 +156,50 @@ def _experiment_values(rows, values):
                 d = d.setdefault(k, {})
             d[keys[-1]] = _reduce(vals, how)
         out[name] = node
+    return out
+
+
+def _paired_count(a_rows, b_rows, pair):
+    """How many rows of `a_rows` pass `test` (a > b, a < b, or a != b) against
+    the row of `b_rows` with equal `on` columns — e.g. the trials that only one
+    sampling wins, or the models where a weighting is below uniform weights."""
+    b = {tuple(r[c] for c in pair["on"]): _num(r["value"]) for r in b_rows}
+    test = {"gt": lambda x, y: x > y, "lt": lambda x, y: x < y, "ne": lambda x, y: x != y}[pair["test"]]
+    n = 0
+    for r in a_rows:
+        k, v = tuple(r[c] for c in pair["on"]), _num(r["value"])
+        n += k in b and v is not None and b[k] is not None and test(v, b[k])
+    return n
+
+
+def _experiment_tables(rows, tables):
+    """tables: {name: {"group_by": column, "pooled": GROUP (optional),
+    "columns": {column: {"metric": M, "where": {...}, "reduce": ...}
+    | {"metric": M, "where": {...}, "pair": {"on": [columns], "a": {...}, "b": {...}, "test": gt|lt|ne}}}}}.
+    Gives name.GROUP.column per value of the group_by column (a row per mesh
+    or per setting). A paired column counts, per group, the rows matching "a"
+    that pass the test against their partner matching "b" (which may lie in
+    another group). With "pooled", a column whose rows hold no group GROUP
+    gets one over all its rows (an overall median beside the experiment's own
+    'all' summaries)."""
+    out = {}
+    for name, spec in tables.items():
+        by, pooled = spec["group_by"], spec.get("pooled")
+        node = {}
+        for col, cs in spec["columns"].items():
+            sel = [r for r in rows if r["metric"] == cs["metric"] and _matches(r, cs.get("where"))]
+            pair = cs.get("pair")
+            mine = [r for r in sel if _matches(r, pair["a"])] if pair else sel
+            groups = {}
+            for r in mine:
+                groups.setdefault(r[by], []).append(r)
+            if pooled and pooled not in groups and mine:
+                groups[pooled] = mine
+            partners = [r for r in sel if _matches(r, pair["b"])] if pair else None
+            for g, rs in groups.items():
+                node.setdefault(g, {})[col] = (_paired_count(rs, partners, pair) if pair
+                                               else _reduce([_num(r["value"]) for r in rs], cs.get("reduce", "mean")))
+        out[name] = {g: node[g] for g in sorted(node)}
     return out
 
 
@@ -267,12 +317,15 @@ def _rows_digest(table):
     return h.hexdigest(), n - 1
 
 
-def experiment_summary(work, env, csv_path, values=None):
+def experiment_summary(work, env, csv_path, values=None, tables=None):
     """The digest of the experiment's non-timing rows (rows_sha256, rows), the
     mean of every non-timing metric per setting and condition
     (means.METRIC.SETTING.CONDITION, with '.', ' ', '|' and '>' as '_', '_', '~'
-    and '_'), and any named values as in
-    experiment_values."""
+    and '_'), any named values as in experiment_values and any tables as in
+    experiment_tables. A mean is over meshes: where a metric, setting and
+    condition has rows of several meshes and also an aggregate row of mesh
+    'all' (registration's per-animal and overall summaries), the aggregate is
+    left out of the mean; read it through a table or a named value."""
     with open(_path(env, csv_path), newline="") as f:
         table = list(csv.reader(f))  # read once: the digest, the means and the named values
     digest, n = _rows_digest(table)
@@ -280,6 +333,11 @@ def experiment_summary(work, env, csv_path, values=None):
     header = table[0] if table else []
     all_rows = [dict(zip(header, r)) for r in table[1:]]
     rows = [r for r in all_rows if not _is_time_metric(r["metric"])]
+    meshes = {}
+    for r in rows:
+        meshes.setdefault((r["metric"], r["setting"], r["condition"]), set()).add(r.get("mesh", ""))
+    rows = [r for r in rows
+            if not (r.get("mesh") == "all" and len(meshes[(r["metric"], r["setting"], r["condition"])]) > 1)]
     # Every condition's mean over its x values; where a condition holds
     # several (angles, model ids) and the metric at most 20 in all, also one
     # mean per x (a long axis such as convergence's iterations is not split).
@@ -301,6 +359,8 @@ def experiment_summary(work, env, csv_path, values=None):
     out["means"] = means
     if values:
         out.update(_experiment_values(all_rows, values))
+    if tables:
+        out.update(_experiment_tables(all_rows, tables))
     return out
 
 

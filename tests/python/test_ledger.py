@@ -166,6 +166,39 @@ class Extractors(unittest.TestCase):
         self.assertEqual(rows, {"a": {"correlation": 0.95}})
 
 
+    def test_experiment_summary_keeps_aggregates_out_of_means_and_tabulates_per_mesh(self):
+        # Registration's layout: trial rows per animal, a summary per animal and one over all.
+        import extractors
+        head = "experiment,mesh,method,setting,condition,x,seed,metric,value\n"
+        rows = []
+        for mesh, wins in (("cat", {"pf": [1, 0, 0], "uniform": [1, 1, 0]}), ("horse", {"pf": [1, 1, 1], "uniform": [0, 1, 0]})):
+            for s, w in wins.items():
+                for t, ok in enumerate(w):
+                    rows.append(f"registration,{mesh},{s},{s},{mesh}|{t},0,1,success,{ok}")
+                    rows.append(f"registration,{mesh},{s},{s},{mesh}|{t},0,1,error,{0.1 * (t + 1) + (mesh == 'cat')}")
+                rows.append(f"registration,{mesh},{s},{s},summary,,0,trials,3")
+                rows.append(f"registration,{mesh},{s},{s},summary,,0,success_rate,{sum(w) / 3}")
+        for s in ("pf", "uniform"):
+            rows.append(f"registration,all,{s},{s},summary,,0,trials,6")
+        tables = {"by_mesh": {"group_by": "mesh", "pooled": "all", "columns": {
+            "trials": {"metric": "trials", "where": {"setting": "pf", "condition": "summary"}, "reduce": "first"},
+            "median_error": {"metric": "error", "where": {"setting": "pf"}, "reduce": "median"},
+            "only_pf": {"metric": "success", "pair": {"on": ["condition"], "a": {"setting": "pf"},
+                                                       "b": {"setting": "uniform"}, "test": "gt"}},
+            "not_cat": {"metric": "success", "where": {"!mesh": "cat", "setting": "pf"}, "reduce": "count"}}}}
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "r.csv"), "w") as f:
+                f.write(head + "\n".join(rows) + "\n")
+            out = extractors.experiment_summary(d, {"OUT": d}, "$OUT/r.csv", tables=tables)
+        self.assertEqual(out["means"]["trials"]["pf"]["summary"], 3)  # (3 + 3) / 2, not (3 + 3 + 6) / 3
+        t = out["by_mesh"]
+        self.assertEqual((t["cat"]["trials"], t["horse"]["trials"], t["all"]["trials"]), (3, 3, 6))
+        self.assertAlmostEqual(t["cat"]["median_error"], 1.2)
+        self.assertAlmostEqual(t["all"]["median_error"], (0.3 + 1.1) / 2)  # pooled over both animals' trials
+        self.assertEqual((t["cat"]["only_pf"], t["horse"]["only_pf"], t["all"]["only_pf"]), (0, 2, 2))
+        self.assertEqual(t["horse"]["not_cat"], 3)
+        self.assertNotIn("cat", {g for g, cols in t.items() if "not_cat" in cols})
+
 class TheRealLedger(unittest.TestCase):
     """README.md against docs/results/: every marker's text, every seal, every
     entry's staleness (needs the git history: SKIPPED in a tree without it)."""
