@@ -88,7 +88,18 @@ def seal_problems(entries):
         elif r.get("seal") != seal_of(r):
             out.append(f"{name}: the recorded result was edited by hand (its seal does not match); "
                        f"regenerate it with scripts/reproduce.sh --only {name}")
+        elif r.get("commands") != e.get("commands") or (
+                "extract_sha256" in r and r["extract_sha256"] != extract_sha256(e)):
+            what = "commands" if r.get("commands") != e.get("commands") else "extraction"
+            out.append(f"{name}: the entry's {what} changed after its result was recorded; "
+                       f"regenerate it with scripts/reproduce.sh --only {name}")
     return out
+
+
+def extract_sha256(entry):
+    """What the entry's values are read with: a result records it, so a changed
+    extraction shows like a changed command."""
+    return hashlib.sha256(json.dumps(entry.get("extract"), sort_keys=True).encode()).hexdigest()
 
 
 # ----------------------------------------------------------------- values
@@ -199,6 +210,9 @@ def render_marker(entries, name, key, fmt):
     if key.startswith("result."):
         values, key = e["result"], key[len("result."):]
     try:
+        if "÷" in key:  # "A÷B": the ratio of two of the entry's values (a speed-up, a growth)
+            a, b = (lookup(values, k) for k in key.split("÷", 1))
+            return format_value(None if a is None or not b else a / b, fmt)
         return format_value(lookup(values, key), fmt)
     except KeyError:
         raise LedgerError(f"ledger entry {name} has no value {key!r}")

@@ -182,6 +182,7 @@ def run_entry(name, entry, env, args, revision):
         "revision": revision,
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "commands": entry.get("commands", []),
+        "extract_sha256": ledger.extract_sha256(entry),
         "slurm": bool(args.slurm),
         "seeds": entry.get("seeds", [1]),
         "datasets": {d: archive_sha256(d) for d in entry.get("datasets", [])},

@@ -22,7 +22,7 @@ def entry(values, revision="abc"):
          "render": {"tables": {"main": {"source": "rows", "columns": [
              {"title": "Method", "key": "label"}, {"title": "RI", "key": "ri", "format": ".3f"}],
              "rows": [{"key": "a", "label": "method a", "bold": ["ri"]}, {"key": "b", "label": "method b"}]}}}}
-    e["result"] = ledger.seal({"revision": revision, "date": "2026-12-17T00:00:00Z", "values": values})
+    e["result"] = ledger.seal({"revision": revision, "date": "2026-12-17T00:00:00Z", "commands": ["true"], "values": values})
     return e
 
 
@@ -40,6 +40,26 @@ class Markers(unittest.TestCase):
         self.assertIn("Ledger: `demo` (default size, revision abc", self.rendered)
         self.assertEqual(ledger.readme_problems(self.rendered, self.entries), [])
         self.assertEqual(ledger.render_readme(self.rendered, self.entries), self.rendered)
+
+    def test_a_command_or_extraction_changed_after_the_result_is_named(self):
+        e = entry({"x": 1})
+        e["result"] = ledger.seal({**e["result"], "extract_sha256": ledger.extract_sha256(e)})
+        self.assertEqual(ledger.seal_problems({"demo": e}), [])
+        changed = copy.deepcopy(e)
+        changed["commands"] = ["true --more"]
+        self.assertIn("commands changed", ledger.seal_problems({"demo": changed})[0])
+        changed = copy.deepcopy(e)
+        changed["extract"] = {"function": "experiment_summary", "args": {"tables": {}}}
+        self.assertIn("extraction changed", ledger.seal_problems({"demo": changed})[0])
+
+    def test_a_ratio_of_two_values_is_rendered_and_checked(self):
+        text = "b/a <!-- ledger demo:rows.b.ri÷rows.a.ri|.2f --><!-- /ledger -->x"
+        rendered = ledger.render_readme(text, self.entries)
+        self.assertIn("-->1.95<!--", rendered)
+        self.assertEqual(ledger.readme_problems(rendered, self.entries), [])
+        self.assertEqual(len(ledger.readme_problems(rendered.replace("1.95", "2.00"), self.entries)), 1)
+        with self.assertRaises(ledger.LedgerError):
+            ledger.render_readme("<!-- ledger demo:rows.b.ri÷rows.c.ri --><!-- /ledger -->", self.entries)
 
     def test_a_row_can_name_its_value_otherwise_or_omit_it(self):
         e = copy.deepcopy(self.entries["demo"])
