@@ -159,16 +159,16 @@ def _experiment_values(rows, values):
     return out
 
 
-def _paired_count(a_rows, b_rows, pair):
+def _paired_count(a_rows, partners, pair):
     """How many rows of `a_rows` pass `test` (a > b, a < b, or a != b) against
-    the row of `b_rows` with equal `on` columns — e.g. the trials that only one
-    sampling wins, or the models where a weighting is below uniform weights."""
-    b = {tuple(r[c] for c in pair["on"]): _num(r["value"]) for r in b_rows}
+    their partner in `partners` ({`on` columns: value}) — e.g. the trials that
+    only one sampling wins, or the models where a weighting is below uniform weights."""
     test = {"gt": lambda x, y: x > y, "lt": lambda x, y: x < y, "ne": lambda x, y: x != y}[pair["test"]]
     n = 0
     for r in a_rows:
         k, v = tuple(r[c] for c in pair["on"]), _num(r["value"])
-        n += k in b and v is not None and b[k] is not None and test(v, b[k])
+        b = partners.get(k)
+        n += v is not None and b is not None and test(v, b)
     return n
 
 
@@ -195,7 +195,9 @@ def _experiment_tables(rows, tables):
                 groups.setdefault(r[by], []).append(r)
             if pooled and pooled not in groups and mine:
                 groups[pooled] = mine
-            partners = [r for r in sel if _matches(r, pair["b"])] if pair else None
+            # The partners' values once per column, keyed by the columns a pair shares.
+            partners = ({tuple(r[c] for c in pair["on"]): _num(r["value"]) for r in sel if _matches(r, pair["b"])}
+                        if pair else None)
             for g, rs in groups.items():
                 node.setdefault(g, {})[col] = (_paired_count(rs, partners, pair) if pair
                                                else _reduce([_num(r["value"]) for r in rs], cs.get("reduce", "mean")))
